@@ -1,0 +1,53 @@
+# icetank — a numerical ice tank (re-design of Metrikin 2014).
+# The folders are the pipeline of one time step: kernels -> collision -> solver -> fracture -> io,
+# with scenarios/ assembling scenes and stepping them, apps/ the command line.
+cmake_minimum_required(VERSION 3.18)
+project(icetank VERSION 0.1.0 LANGUAGES C CXX)   # C is needed by find_package(HDF5 COMPONENTS C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)   # CGAL and the kernels want it
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ICETANK_DETERMINISTIC "Bit-identical results at any thread count (-ffp-contract=off, fixed reduction order)" ON)
+option(ICETANK_BUILD_TESTS "Build the Catch2 test suites" ON)
+option(ICETANK_BUILD_PERF "Build the benchmarks in perf/" ON)
+option(ICETANK_WERROR "Treat warnings as errors" OFF)
+
+include(cmake/IcetankDependencies.cmake)
+include(cmake/IcetankWarnings.cmake)
+
+# Options every icetank target shares (determinism flags, include root).
+add_library(icetank_options INTERFACE)
+target_include_directories(icetank_options INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include/icetank>)
+target_compile_features(icetank_options INTERFACE cxx_std_17)
+if(ICETANK_DETERMINISTIC)
+  # Fused multiply-add contraction would differ between vectorised and scalar loop tails.
+  target_compile_options(icetank_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+  target_compile_definitions(icetank_options INTERFACE ICETANK_DETERMINISTIC=1)
+endif()
+
+configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/icetank_build_info.hpp @ONLY)
+
+add_subdirectory(kernels)
+add_subdirectory(collision)
+add_subdirectory(solver)
+add_subdirectory(fracture)
+add_subdirectory(io)
+add_subdirectory(scenarios)
+add_subdirectory(apps)
+
+if(ICETANK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ICETANK_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

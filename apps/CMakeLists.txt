@@ -1,0 +1,1 @@
+# apps/: the `icetank` command line.

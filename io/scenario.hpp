@@ -1,0 +1,179 @@
+#pragma once
+// The scenario: everything an XML input file says (Metrikin Sec. 3.1, three sections: simulation, scene,
+// output). Every value carries its unit in its name; docs/scenario.md documents each XML element with unit,
+// default and range, and io/scenario_reader.cpp rejects what is wrong with the element path.
+#include "kernels/world/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace icetank {
+
+// ---- <simulation> ----
+struct SimulationSettings {
+  int threads = 0;                  // 0: all hardware threads (the command line overrides)
+  double time_step_s = 0.01;
+  std::int64_t steps = 1000;        // or duration_s / time_step_s when <duration_s> is given
+  int solver_iterations = 10;       // PGS iterations (paper default 10)
+  double solver_tolerance = 0;      // stop early when the largest impulse change falls below it [N s]; 0: off
+  std::uint64_t seed = 1;           // seeds every random draw of the run (gamma of crushing, N_wedges, ...)
+  enum class Friction { Isotropic, Pyramid } friction = Friction::Isotropic;
+  enum class VesselConstraints { Sequential, MassSplitting } vessel_constraints = VesselConstraints::Sequential;
+  double split_impulse_beta0 = 0.8; // beta_0 of the split-impulse position correction (Sec. 5.6)
+};
+
+// ---- <scene><vessel> ----
+struct VesselSpec {
+  bool present = false;
+  std::string fluid_mesh_path;       // OBJ, closed; resolved relative to the scenario file
+  std::string collision_mesh_path;   // OBJ, one convex piece per object/group
+  std::string builtin_hull;          // instead of files: "box", "ship", "wigley", "cylinder", "cone" (scenarios/)
+  std::vector<std::pair<std::string, double>> builtin_parameters;   // e.g. length_m, beam_m, draft_m
+  double scale = 1.0;                // lambda, applied to both meshes
+  double mass_kg = 0;                // 0: displacement at the initial draft (rho_w * submerged volume)
+  std::optional<Eigen::Vector3d> center_of_gravity_m;   // mesh frame; default: volume centroid
+  std::optional<Eigen::Matrix3d> inertia_kgm2;          // about the CoG in the mesh frame; default from mesh
+  Eigen::Vector3d initial_position_m = Eigen::Vector3d::Zero();   // of the CoG, world frame
+  Eigen::Vector3d initial_rpy_rad = Eigen::Vector3d::Zero();      // Cardan angles roll, pitch, yaw
+  Eigen::Vector3d initial_velocity_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d initial_angular_velocity_radps = Eigen::Vector3d::Zero();
+};
+
+// ---- <scene><tank> ----
+struct TankSpec {
+  double length_m = 100, width_m = 20, depth_m = 5;   // region [0, L] x [-W/2, W/2]; walls outside it
+  bool walls = true;
+};
+
+// A per-floe quantity drawn from a distribution (the paper's floes are all alike; Sec. 7).
+struct Distribution {
+  enum class Kind { Constant, Normal, LogNormal, Uniform } kind = Kind::Constant;
+  double value = 0;               // constant value, or mean (normal), or median (lognormal)
+  double spread = 0;              // standard deviation (normal), sigma of ln (lognormal), half width (uniform)
+  double min = -1e300, max = 1e300;   // bounds (the draw is clamped)
+};
+
+// ---- <scene><ice> ----
+struct IceProperties {
+  double density_kgpm3 = 900;
+  Distribution thickness_m{Distribution::Kind::Constant, 1.0};
+  Distribution flexural_strength_Pa{Distribution::Kind::Constant, 5e5};
+  Distribution compressive_strength_Pa{Distribution::Kind::Constant, 2e6};
+  double youngs_modulus_Pa = 5e9;
+  double poisson_ratio = 0.3;
+  bool breakable = true;            // fracture on/off
+  double breakable_length_ratio = 20;   // L_breakable: a floe is breakable when area > L * h^2 (Sec. 5.2)
+  double split_length_factor = 2.0;     // S_k of the splitting criterion (Sec. 5.5.2)
+  double narrowness_ratio = 5.0;        // R_size of the splitting test (Alg. 9)
+  double geometric_scale = 1.0;         // scales the flake area (2e-4 m^2) and cleaning edge (5 mm) thresholds
+};
+
+// ---- <scene><fluid> ----
+struct FluidProperties {
+  double density_kgpm3 = 1025;
+  double form_drag_coefficient = 0.85;
+  double skin_drag_coefficient = 5e-4;
+  double angular_drag_coefficient = 0.1;
+  AngularDragModel angular_drag_model = AngularDragModel::Viscous;
+  Eigen::Vector3d current_mps = Eigen::Vector3d::Zero();
+  double current_turn_rate_radps = 0;     // curvilinear drift: the current direction turns at this rate
+  Eigen::Vector3d ice_initial_velocity_mps = Eigen::Vector3d::Zero();
+};
+
+// ---- <scene><ice_field> ----
+struct IceFieldSpec {
+  enum class Kind { None, Level, Random, Grid, SizeDistributed, Dense, File } kind = Kind::None;
+  // Region of the field (world frame, inside the tank).
+  double x_min_m = 0, x_max_m = 50, y_min_m = -10, y_max_m = 10;
+  double concentration = 0.7;      // target, 0..1
+  std::uint64_t seed = 1;
+  // Paper algorithm parameters (Sec. 4.3.2), with the paper's names.
+  enum class Shape { Rectangular, Polygonal } shape = Shape::Polygonal;
+  double d_min_m = 0.1, d_max_m = 0.5;   // floe size bounds
+  int n_size = 3;
+  double d_lim = 3;                // largest side ratio
+  int n_ver = 8;
+  double t_m = 0.1;                // vertex spacing of the Fig. 13 construction
+  int n_fails = 1024;
+  double j_pos = 0.1, j_rot = 0.2;
+  int n_expand = 7;
+  int n_trials = 64;
+  double margin_b_m = 1.0;         // safety margin thickness b
+  // Grid field
+  double grid_jitter = 0.1;        // fraction of the cell size
+  // Size-distributed and dense fields
+  enum class SizeLaw { PowerLaw, LogNormal } size_law = SizeLaw::PowerLaw;
+  double size_exponent = 2.0;      // power-law exponent of the floe size pdf
+  double size_median_m = 1.0, size_sigma = 0.5;   // lognormal
+  // Level ice
+  double level_thickness_slope = 0;    // relative change of thickness per metre along x
+  // File field
+  std::string floe_file_path;
+};
+
+// ---- <scene><simulation_type> ----
+struct TowingSpec {
+  double speed_mps = 0;            // carriage speed along +x
+  double distance_m = 1e300;       // towing stops after this distance
+  std::optional<double> joint_height_m;   // default: initial CoG height
+  double carriage_height_m = 2;    // for visualisation only
+};
+struct DpSpec {
+  Eigen::Vector3d setpoint{0, 0, 0};     // x [m], y [m], heading [rad]
+  Eigen::Vector3d kp{0, 0, 0}, ki{0, 0, 0}, kd{0, 0, 0};   // per DOF (surge/sway in N/m, yaw in N m/rad)
+  Eigen::Vector3d max_thrust{1e300, 1e300, 1e300};         // surge [N], sway [N], yaw [N m]
+  double reference_filter_period_s = 10;  // second-order reference model natural period
+};
+struct MooringLine {
+  Eigen::Vector3d anchor_m = Eigen::Vector3d::Zero();      // world
+  Eigen::Vector3d fairlead_body_m = Eigen::Vector3d::Zero();   // vessel body frame (mesh frame before CoG shift)
+  double stiffness_Npm = 0;
+  double pretension_N = 0;
+  enum class Model { LinearSpring, Catenary } model = Model::LinearSpring;
+  double weight_per_length_Npm = 0;    // catenary: submerged weight per metre
+  double length_m = 0;                 // catenary: unstretched length
+};
+struct SimulationType {
+  enum class Kind { FreeRunning, Towing, Dp, Moored, Fixed } kind = Kind::FreeRunning;
+  Eigen::Vector3d thrust_force_N = Eigen::Vector3d::Zero();    // vessel frame (free running)
+  Eigen::Vector3d thrust_torque_Nm = Eigen::Vector3d::Zero();
+  TowingSpec towing;
+  DpSpec dp;
+  std::vector<MooringLine> mooring;
+};
+
+struct SceneSettings {
+  VesselSpec vessel;
+  TankSpec tank;
+  Eigen::Vector3d gravity_mps2{0, 0, -9.81};
+  IceProperties ice;
+  FluidProperties fluid;
+  ContactProperties contact[3];     // ice-ice, ice-structure, ice-boundary
+  IceFieldSpec ice_field;
+  SimulationType type;
+};
+
+// ---- <output> ----
+struct OutputSettings {
+  std::string directory = "icetank-out";
+  std::string csv_file = "timeseries.csv";     // empty: no CSV
+  std::string hdf5_file = "result.h5";         // empty: no HDF5
+  int digits = 6;                              // after the decimal point, CSV
+  std::vector<std::string> channels;           // empty: all (contact_load, joint_load, hull_load, thrust, pose, velocity, rpy_rates)
+  int snapshot_interval_steps = 10;            // floe snapshots every N steps; 0: none
+  int console_interval_steps = 0;              // 0: about every 1 % of the run
+};
+
+struct Scenario {
+  std::string source_path;     // file it came from ("" for built-in scenes)
+  std::string source_text;     // XML text, stored in the HDF5 result
+  SimulationSettings simulation;
+  SceneSettings scene;
+  OutputSettings output;
+};
+
+}  // namespace icetank

@@ -1,0 +1,96 @@
+#pragma once
+// The one dispatch helper of icetank (shared/DESIGN.md, "Parallelism").
+//
+// Every kernel is a plain functor over an index range. When Kokkos' default execution space is parallel
+// (a Kokkos built with OpenMP, Threads or CUDA) the range runs there; with Debian's Serial-only Kokkos it runs
+// on TBB's thread pool, whose size the Runtime sets from the scenario or the command line.
+//
+// Determinism: parallelFor bodies write only to their own index, so the result never depends on the
+// schedule. Reductions go through parallelReduceOrdered, which cuts the range into blocks whose size does not
+// depend on the thread count and combines the block results serially, in index order.
+#include <Kokkos_Core.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace icetank {
+
+using Index = std::int64_t;
+
+namespace detail {
+// True when Kokkos itself can run threads; then we hand kernels to Kokkos, else to TBB.
+#if defined(KOKKOS_ENABLE_OPENMP) || defined(KOKKOS_ENABLE_THREADS) || defined(KOKKOS_ENABLE_CUDA) || \
+    defined(KOKKOS_ENABLE_HIP) || defined(KOKKOS_ENABLE_SYCL)
+inline constexpr bool kKokkosIsParallel = true;
+#else
+inline constexpr bool kKokkosIsParallel = false;
+#endif
+// Below this many items a kernel runs inline: task spawn costs more than the work.
+inline constexpr Index kSerialCutoff = 256;
+}  // namespace detail
+
+// Runs body(i) for i in [0, n). `label` names the kernel in profiles ("icetank::fluid::buoyancy").
+template <class Body>
+void parallelFor(const char* label, Index n, const Body& body) {
+  if (n <= 0) return;
+  if constexpr (detail::kKokkosIsParallel) {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<Kokkos::DefaultExecutionSpace>(0, n),
+                         KOKKOS_LAMBDA(const Index i) { body(i); });
+  } else {
+    (void)label;
+    if (n <= detail::kSerialCutoff) {
+      for (Index i = 0; i < n; ++i) body(i);
+      return;
+    }
+    tbb::parallel_for(tbb::blocked_range<Index>(0, n, 64), [&](const tbb::blocked_range<Index>& r) {
+      for (Index i = r.begin(); i != r.end(); ++i) body(i);
+    });
+  }
+}
+
+// Runs body(begin, end) over fixed blocks of `block` items; block boundaries never depend on threads.
+template <class Body>
+void parallelForBlocks(const char* label, Index n, Index block, const Body& body) {
+  if (n <= 0) return;
+  const Index n_blocks = (n + block - 1) / block;
+  parallelFor(label, n_blocks, [&](Index b) {
+    const Index begin = b * block;
+    const Index end = begin + block < n ? begin + block : n;
+    body(begin, end);
+  });
+}
+
+// Deterministic reduction: map(begin, end) -> T per fixed block, then combine(acc, part) serially in order.
+template <class T, class Map, class Combine>
+T parallelReduceOrdered(const char* label, Index n, T init, const Map& map, const Combine& combine,
+                        Index block = 4096) {
+  if (n <= 0) return init;
+  const Index n_blocks = (n + block - 1) / block;
+  std::vector<T> partial(static_cast<std::size_t>(n_blocks), init);
+  parallelFor(label, n_blocks, [&](Index b) {
+    const Index begin = b * block;
+    const Index end = begin + block < n ? begin + block : n;
+    partial[static_cast<std::size_t>(b)] = map(begin, end);
+  });
+  T acc = init;
+  for (const T& p : partial) acc = combine(acc, p);
+  return acc;
+}
+
+// Exclusive prefix sum of counts[0..n) into offsets[0..n], offsets[n] = total. Serial: it is memory-bound
+// and runs once per stage; the count/scan/fill idiom of variable-length outputs uses it.
+template <class CountT, class OffsetT>
+OffsetT exclusiveScan(const CountT* counts, Index n, OffsetT* offsets) {
+  OffsetT sum = 0;
+  for (Index i = 0; i < n; ++i) {
+    offsets[i] = sum;
+    sum += static_cast<OffsetT>(counts[i]);
+  }
+  offsets[n] = sum;
+  return sum;
+}
+
+}  // namespace icetank

@@ -1,0 +1,121 @@
+#pragma once
+// Ice floes as structure-of-arrays (shared/DESIGN.md, "Data layout").
+//
+// Hot part: what every step touches (pose, velocity, inverse mass and inertia, AABB, accumulated load).
+// Cold part: shape and material (polygon outline in one flat buffer with offsets, convex pieces of concave
+// floes, thickness, area, strengths, flags, stable id, parent id, birth time).
+//
+// Body frame of a floe: origin at the centroid of the prism (mid-thickness), z up, x/y along the principal
+// axes of the waterplane polygon, so the inertia tensor is diagonal and constant. Polygons are stored in that
+// frame, counter-clockwise. A convex floe has no pieces (its outline is its one convex piece); a concave floe
+// lists its convex pieces, which belong to the one body.
+//
+// Floes are added and removed only in batches (applyBatch): removals and appends of one step happen in one
+// compaction pass in a fixed order, and stable ids survive it.
+#include "kernels/buffer.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+namespace icetank {
+
+using FloeId = std::uint64_t;
+inline constexpr FloeId kNoParent = ~FloeId(0);
+
+// Bits of FloeBuffers::flags.
+enum FloeFlags : std::uint32_t {
+  kFloeBreakable = 1u << 0,   // waterplane area above L_breakable * h^2 (Sec. 5.2); may crush and fracture
+  kFloeConcave = 1u << 1,     // has convex pieces in the piece buffers
+  kFloeFromLevelIce = 1u << 2 // broken off the level ice sheet
+};
+
+// One floe to be appended: its outline in the *world* xy plane (counter-clockwise), thickness and state.
+// Mass properties and the body frame are derived on append (closed form for the extruded polygon).
+struct FloeSpec {
+  std::vector<Eigen::Vector2d> outline_world_m;                 // CCW, at least 3 vertices
+  std::vector<std::vector<Eigen::Vector2d>> convex_pieces_world_m;  // empty when the outline is convex
+  double thickness_m = 1.0;
+  double density_kgpm3 = 900.0;
+  double sigma_f_Pa = 5e5;      // flexural strength
+  double sigma_c_Pa = 2e6;      // compressive strength
+  std::uint16_t material = 0;   // index into World::ice_materials
+  std::uint32_t flags = 0;
+  double center_z_m = 0.0;      // height of the prism centre; the field generators put it at equilibrium
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();
+  FloeId parent_id = kNoParent;
+  std::uint16_t generation = 0; // fracture generation: 0 for original floes, parent's + 1 for children
+};
+
+// A batch of changes to the floe buffers, applied in one pass.
+struct FloeBatch {
+  std::vector<std::int64_t> remove_indices;   // current indices of floes to delete (any order, no duplicates)
+  std::vector<FloeSpec> append;               // new floes, appended in this order
+  bool empty() const { return remove_indices.empty() && append.empty(); }
+};
+
+struct FloeBuffers {
+  // ---- hot ----
+  Vec3Buffer position_m{"floe.position_m", 0};           // centre of mass, world frame
+  QuatBuffer orientation{"floe.orientation", 0};          // body -> world, unit quaternion (x, y, z, w)
+  Vec3Buffer velocity_mps{"floe.velocity_mps", 0};        // world frame
+  Vec3Buffer angular_velocity_radps{"floe.angular_velocity_radps", 0};  // world frame
+  Buffer<double> inv_mass_perkg{"floe.inv_mass_perkg", 0};
+  Vec3Buffer inv_inertia_body_perkgm2{"floe.inv_inertia_body_perkgm2", 0};  // principal, body frame
+  Vec3Buffer aabb_min_m{"floe.aabb_min_m", 0};
+  Vec3Buffer aabb_max_m{"floe.aabb_max_m", 0};
+  Vec3Buffer force_N{"floe.force_N", 0};                  // external load accumulated this step, world frame
+  Vec3Buffer torque_Nm{"floe.torque_Nm", 0};
+  // ---- cold ----
+  Buffer<std::uint32_t> vertex_offset{"floe.vertex_offset", 1};   // n+1 entries into vertices_m
+  Vec2Buffer vertices_m{"floe.vertices_m", 0};                    // outline, body frame, CCW
+  Buffer<std::uint32_t> piece_offset{"floe.piece_offset", 1};     // n+1 entries into piece_vertex_offset
+  Buffer<std::uint32_t> piece_vertex_offset{"floe.piece_vertex_offset", 1};  // pieces+1 into piece_vertices_m
+  Vec2Buffer piece_vertices_m{"floe.piece_vertices_m", 0};        // convex pieces, body frame, CCW
+  Buffer<double> thickness_m{"floe.thickness_m", 0};
+  Buffer<double> area_m2{"floe.area_m2", 0};
+  Buffer<double> mass_kg{"floe.mass_kg", 0};
+  Buffer<double> sigma_f_Pa{"floe.sigma_f_Pa", 0};
+  Buffer<double> sigma_c_Pa{"floe.sigma_c_Pa", 0};
+  Buffer<double> bounding_radius_m{"floe.bounding_radius_m", 0};  // of the prism about its centre
+  Buffer<std::uint16_t> material{"floe.material", 0};
+  Buffer<std::uint16_t> generation{"floe.generation", 0};
+  Buffer<std::uint32_t> flags{"floe.flags", 0};
+  Buffer<FloeId> id{"floe.id", 0};
+  Buffer<FloeId> parent_id{"floe.parent_id", 0};
+  Buffer<double> birth_time_s{"floe.birth_time_s", 0};
+
+  std::int64_t size() const { return count_; }
+  std::int64_t capacity() const { return static_cast<std::int64_t>(id.extent(0)); }
+  FloeId nextId() const { return next_id_; }
+
+  // Removes and appends in one pass: survivors keep their relative order, then the new floes follow in the
+  // batch's order. New floes get ids nextId(), nextId()+1, ... Returns the number of floes afterwards.
+  std::int64_t applyBatch(const FloeBatch& batch, double time_s);
+
+  // Convenience for set-up code: appends floes (a batch with no removals).
+  std::int64_t append(const std::vector<FloeSpec>& specs, double time_s = 0.0);
+
+  // Outline vertex count and the world position of vertex k of floe i.
+  std::uint32_t vertexCount(std::int64_t i) const { return vertex_offset(i + 1) - vertex_offset(i); }
+  Eigen::Vector2d vertexBody(std::int64_t i, std::uint32_t k) const {
+    return load2(vertices_m, vertex_offset(i) + k);
+  }
+  std::vector<Eigen::Vector2d> outlineWorld(std::int64_t i) const;   // xy of the top-view outline, CCW
+
+  // Recomputes the AABBs of all floes from pose and shape (a parallel kernel).
+  void updateAabbs();
+
+  // Bytes of all buffers per floe currently held (for the performance figures).
+  double bytesPerFloe() const;
+
+ private:
+  void reserveFloes(std::int64_t n);
+  std::int64_t count_ = 0;
+  FloeId next_id_ = 0;
+};
+
+}  // namespace icetank

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages icetank needs, only those missing (idempotent; quick when all present).
+# Run as root (CI and the developer machines are root) or with sudo available.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libtbb-dev libtrilinos-kokkos-dev libembree-dev libcgal-dev libgmp-dev libmpfr-dev
+  libhdf5-dev hdf5-tools catch2 libpugixml-dev libtinyobjloader-dev
+  libopenmpi-dev openmpi-bin
+  python3-h5py python3-matplotlib python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "icetank: installing missing Debian packages: ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
