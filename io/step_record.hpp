@@ -1,0 +1,57 @@
+#pragma once
+// One time step's output channels (Metrikin Sec. 6.1) and counters, as the simulation hands them to the
+// writers (CSV, HDF5) and the console. All vectors in the world frame.
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace icetank {
+
+struct StepRecord {
+  double time_s = 0;
+  std::int64_t step = 0;
+  // Loads on the vessel.
+  Eigen::Vector3d contact_force_N = Eigen::Vector3d::Zero();    // sum over vessel-ice contacts
+  Eigen::Vector3d contact_torque_Nm = Eigen::Vector3d::Zero();  // about the vessel CoM
+  Eigen::Vector3d joint_force_N = Eigen::Vector3d::Zero();      // carriage joint reaction on the vessel
+  Eigen::Vector3d joint_torque_Nm = Eigen::Vector3d::Zero();    // tau_joint + (r_CoM - r_joint) x f_joint
+  Eigen::Vector3d hull_torque_Nm = Eigen::Vector3d::Zero();     // pure tau_joint (about the CoM)
+  Eigen::Vector3d thrust_force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d thrust_torque_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mooring_force_N = Eigen::Vector3d::Zero();
+  // Vessel motion.
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();            // roll, pitch, yaw
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rates_radps = Eigen::Vector3d::Zero();
+  // Counters.
+  std::int64_t floes = 0;
+  std::int64_t contacts = 0;
+  std::int64_t vessel_contacts = 0;
+  std::int64_t patches = 0;
+  std::int64_t fractures = 0;
+  std::int32_t solver_iterations = 0;
+  double solver_residual = 0;        // largest complementarity violation at the end of the solve [m/s]
+  double kinetic_energy_J = 0;       // of all dynamic bodies
+  // Stage timings of this step [s], in the order of kStageNames.
+  std::array<double, 8> stage_time_s{};
+};
+
+inline constexpr std::array<const char*, 8> kStageNames = {
+    "external_loads", "broad_phase", "narrow_phase", "crushing", "solve", "integrate", "fracture", "output"};
+
+// A fracture event (Sec. 5.5), recorded in the output.
+struct FractureEvent {
+  double time_s = 0;
+  std::uint64_t parent_id = 0;          // floe id; level ice pieces use parent_id = ~0 and level_ice >= 0
+  std::int32_t level_ice = -1;
+  enum class Mode : std::uint8_t { Crushing = 0, Splitting = 1, Bending = 2 } mode = Mode::Splitting;
+  std::vector<std::uint64_t> children_ids;
+  double load_N = 0;                    // patch force magnitude that triggered it
+};
+
+}  // namespace icetank

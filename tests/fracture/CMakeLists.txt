@@ -1,0 +1,1 @@
+# tests/fracture: suites of this stage (icetank_add_test_suite, see tests/CMakeLists.txt).
