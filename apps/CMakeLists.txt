@@ -1,1 +1,13 @@
-# apps/: the `icetank` command line.
+# apps/: the `icetank` command line, one sub-command per file.
+add_executable(icetank
+  main.cpp
+  cmd_run.cpp
+  cmd_check.cpp
+  cmd_info.cpp
+  cmd_mesh.cpp
+  cmd_field.cpp
+  cmd_render.cpp
+  cmd_view.cpp
+  cmd_sweep.cpp
+)
+target_link_libraries(icetank PRIVATE icetank_scenarios icetank_kernels icetank_warnings)

@@ -1,0 +1,28 @@
+// icetank info: what was built and how it will run.
+#include "apps/commands.hpp"
+#include "icetank_build_info.hpp"
+#include "kernels/runtime.hpp"
+
+#include <iostream>
+
+namespace icetank::cli {
+
+int infoCommand(const Args& args) {
+  int threads = 0;
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--threads") threads = std::stoi(args[i + 1]);
+  Runtime runtime(threads);
+  std::cout << "icetank " << ICETANK_VERSION << "\n"
+            << "build type:      " << ICETANK_BUILD_TYPE << "\n"
+            << "compiler:        " << ICETANK_COMPILER << "\n"
+#ifdef ICETANK_DETERMINISTIC
+            << "deterministic:   yes (-ffp-contract=off, ordered reductions)\n"
+#else
+            << "deterministic:   no\n"
+#endif
+            << "execution space: " << Runtime::executionSpaceDescription() << "\n"
+            << "threads:         " << runtime.threads() << "\n";
+  return 0;
+}
+
+}  // namespace icetank::cli

@@ -1,0 +1,13 @@
+// icetank mesh (placeholder until its issue lands: says so and fails, never pretends to work).
+#include "apps/commands.hpp"
+
+#include <iostream>
+
+namespace icetank::cli {
+
+int meshCommand(const Args&) {
+  std::cerr << "icetank mesh: not available in this build yet\n";
+  return 1;
+}
+
+}  // namespace icetank::cli

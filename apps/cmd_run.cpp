@@ -1,0 +1,13 @@
+// icetank run (placeholder until its issue lands: says so and fails, never pretends to work).
+#include "apps/commands.hpp"
+
+#include <iostream>
+
+namespace icetank::cli {
+
+int runCommand(const Args&) {
+  std::cerr << "icetank run: not available in this build yet\n";
+  return 1;
+}
+
+}  // namespace icetank::cli

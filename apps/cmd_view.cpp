@@ -1,0 +1,13 @@
+// icetank view (placeholder until its issue lands: says so and fails, never pretends to work).
+#include "apps/commands.hpp"
+
+#include <iostream>
+
+namespace icetank::cli {
+
+int viewCommand(const Args&) {
+  std::cerr << "icetank view: not available in this build yet\n";
+  return 1;
+}
+
+}  // namespace icetank::cli

@@ -1,0 +1,20 @@
+#pragma once
+// Sub-commands of the `icetank` command line, one file each (apps/cmd_<name>.cpp).
+// Each takes the arguments after its name and returns the process exit code (0 ok, 1 failure, 2 usage).
+#include <string>
+#include <vector>
+
+namespace icetank::cli {
+
+using Args = std::vector<std::string>;
+
+int runCommand(const Args& args);      // icetank run SCENARIO.xml|default [--threads N] [--out DIR] [--steps N]
+int checkCommand(const Args& args);    // icetank check SCENARIO.xml
+int infoCommand(const Args& args);     // icetank info
+int meshCommand(const Args& args);     // icetank mesh inspect FILE.obj [--scale L] | icetank mesh hull ...
+int fieldCommand(const Args& args);    // icetank field SCENARIO.xml --svg FIELD.svg [--floes FILE]
+int renderCommand(const Args& args);   // icetank render RESULT.h5 --time T --png FILE.png [--every N]
+int viewCommand(const Args& args);     // icetank view RESULT.h5 [--port P]
+int sweepCommand(const Args& args);    // icetank sweep SWEEP.xml --out DIR [--task N] [--jobs J]
+
+}  // namespace icetank::cli
