@@ -42,6 +42,10 @@ add_subdirectory(solver)
 add_subdirectory(fracture)
 add_subdirectory(io)
 add_subdirectory(scenarios)
+# Everything a program that embeds icetank links (the `icetank` command line, tests, perf, find_package users).
+add_library(icetank_library INTERFACE)
+target_link_libraries(icetank_library INTERFACE icetank_scenarios icetank_fracture icetank_solver icetank_collision
+                      icetank_io icetank_kernels)
 add_subdirectory(apps)
 
 if(ICETANK_BUILD_TESTS)

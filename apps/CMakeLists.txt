@@ -10,4 +10,4 @@ add_executable(icetank
   cmd_view.cpp
   cmd_sweep.cpp
 )
-target_link_libraries(icetank PRIVATE icetank_scenarios icetank_kernels icetank_warnings)
+target_link_libraries(icetank PRIVATE icetank_library icetank_warnings)

@@ -1,5 +1,5 @@
-# collision/: broad phase -> narrow phase -> contact manifolds (SoA); mesh-plane slicing of the hull.
+# collision/: broad phase -> narrow phase -> contact manifolds (SoA); mesh-plane slicing of the hull (Embree).
 add_library(icetank_collision STATIC
   contacts.cpp
 )
-target_link_libraries(icetank_collision PUBLIC icetank_kernels PRIVATE icetank_warnings)
+target_link_libraries(icetank_collision PUBLIC icetank_kernels embree PRIVATE icetank_warnings)

@@ -1,4 +1,5 @@
 # fracture/: patch force -> bending / splitting tests -> new polygons, applied as one deferred batch.
-# (sources land with issue 5)
-add_library(icetank_fracture INTERFACE)
-target_link_libraries(icetank_fracture INTERFACE icetank_solver)
+add_library(icetank_fracture STATIC
+  thresholds.cpp
+)
+target_link_libraries(icetank_fracture PUBLIC icetank_solver CGAL::CGAL PRIVATE icetank_warnings)

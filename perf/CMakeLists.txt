@@ -1,1 +1,6 @@
-# perf/: one benchmark driver per stage plus the whole step; see perf/RESULTS.md.
+# perf/: one benchmark driver per stage plus the whole step; figures in perf/RESULTS.md.
+# icetank_add_benchmark(NAME SOURCES...): an executable linking the whole library.
+function(icetank_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE icetank_library icetank_warnings)
+endfunction()

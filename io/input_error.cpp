@@ -1,0 +1,16 @@
+#include "io/input_error.hpp"
+
+namespace icetank {
+
+namespace {
+std::string compose(const std::string& file, const std::string& element, const std::string& problem) {
+  std::string m = file.empty() ? std::string("<built-in>") : file;
+  if (!element.empty()) m += ": " + element;
+  return m + ": " + problem;
+}
+}  // namespace
+
+InputError::InputError(std::string file, std::string element, const std::string& problem)
+    : std::runtime_error(compose(file, element, problem)), file_(std::move(file)), element_(std::move(element)) {}
+
+}  // namespace icetank

@@ -1,0 +1,22 @@
+#pragma once
+// The one exception type for bad user input: scenario values, meshes, floe files, sweep descriptions.
+// The message always names the file, the element (XML path, OBJ line or group, floe-file line) and what
+// would be accepted, so the user can fix the input without reading the source.
+#include <stdexcept>
+#include <string>
+
+namespace icetank {
+
+class InputError : public std::runtime_error {
+ public:
+  // file: path of the offending file ("" for built-in input); element: XML path like
+  // "/scenario/scene/ice/thickness_m", "line 12", "group 'bow'"; problem: what is wrong and what is expected.
+  InputError(std::string file, std::string element, const std::string& problem);
+  const std::string& file() const { return file_; }
+  const std::string& element() const { return element_; }
+
+ private:
+  std::string file_, element_;
+};
+
+}  // namespace icetank
