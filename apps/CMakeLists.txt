@@ -5,6 +5,7 @@ add_executable(icetank
   cmd_check.cpp
   cmd_info.cpp
   cmd_mesh.cpp
+  cmd_mesh_hull.cpp
   cmd_field.cpp
   cmd_render.cpp
   cmd_view.cpp

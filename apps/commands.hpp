@@ -12,6 +12,7 @@ int runCommand(const Args& args);      // icetank run SCENARIO.xml|default [--th
 int checkCommand(const Args& args);    // icetank check SCENARIO.xml
 int infoCommand(const Args& args);     // icetank info
 int meshCommand(const Args& args);     // icetank mesh inspect FILE.obj [--scale L] | icetank mesh hull ...
+int meshHullCommand(const Args& args); // icetank mesh hull TYPE [--param value ...] --out PREFIX (called by meshCommand)
 int fieldCommand(const Args& args);    // icetank field SCENARIO.xml --svg FIELD.svg [--floes FILE]
 int renderCommand(const Args& args);   // icetank render RESULT.h5 --time T --png FILE.png [--every N]
 int viewCommand(const Args& args);     // icetank view RESULT.h5 [--port P]
