@@ -1,13 +1,131 @@
-// icetank run (placeholder until its issue lands: says so and fails, never pretends to work).
+// icetank run: loads a scenario (a file, or a built-in one by name), runs it with a progress line, and ends
+// with per-stage timings, the wall-clock time and the ratio of simulated to wall time (Metrikin Sec. 6).
 #include "apps/commands.hpp"
+#include "io/input_error.hpp"
+#include "io/scenario_reader.hpp"
+#include "kernels/runtime.hpp"
+#include "scenarios/builtin.hpp"
+#include "scenarios/simulation.hpp"
 
+#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 namespace icetank::cli {
 
-int runCommand(const Args&) {
-  std::cerr << "icetank run: not available in this build yet\n";
-  return 1;
+namespace {
+volatile bool g_stop = false;
+extern "C" void onSignal(int) { g_stop = true; }
+
+std::string formatDuration(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, (int(s) % 3600) / 60);
+  return buf;
+}
+}  // namespace
+
+// Loads SCENARIO.xml or a built-in scenario name; shared with `check` and `sweep`.
+Scenario loadScenarioArgument(const std::string& arg) {
+  if (const BuiltinScenario* b = findBuiltinScenario(arg)) return readScenarioText(b->xml, "builtin:" + arg, ".");
+  return readScenarioFile(arg);
+}
+
+int runCommand(const Args& args) {
+  std::string scenario_arg, out_dir;
+  int threads = 0;
+  std::int64_t steps = -1;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--threads") threads = std::stoi(value());
+    else if (a == "--out") out_dir = value();
+    else if (a == "--steps") steps = std::stoll(value());
+    else if (a == "--quiet") quiet = true;
+    else if (!a.empty() && a[0] == '-') {
+      std::cerr << "icetank run: unknown option " << a << "\n";
+      return 2;
+    } else scenario_arg = a;
+  }
+  if (scenario_arg.empty()) {
+    std::cerr << "usage: icetank run SCENARIO.xml|NAME [--threads N] [--out DIR] [--steps N] [--quiet]\n"
+              << "built-in scenarios:";
+    for (const auto& b : builtinScenarios()) std::cerr << " " << b.name;
+    std::cerr << "\n";
+    return 2;
+  }
+  Scenario scenario;
+  try {
+    scenario = loadScenarioArgument(scenario_arg);
+  } catch (const InputError& e) {
+    std::cerr << "icetank run: " << e.what() << "\n";
+    return 1;
+  }
+  if (threads <= 0) threads = scenario.simulation.threads;
+  Runtime runtime(threads);
+
+  SimulationOptions opts;
+  opts.output_directory = out_dir;
+  opts.steps = steps;
+  const auto wall0 = std::chrono::steady_clock::now();
+  Simulation sim(scenario, opts);
+  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::cout << "icetank: " << scenario_arg << " — " << sim.stepsTotal() << " steps of "
+            << scenario.simulation.time_step_s << " s on " << runtime.threads() << " thread(s), "
+            << Runtime::executionSpaceDescription() << "\n";
+  if (!sim.sceneInfo().field_summary.empty()) std::cout << "ice field: " << sim.sceneInfo().field_summary << "\n";
+  if (sim.world().vessel >= 0)
+    std::cout << "vessel: mass " << sim.sceneInfo().vessel_mass_kg << " kg, displacement "
+              << sim.sceneInfo().vessel_displacement_m3 << " m^3\n";
+  std::cout << "set-up: " << setup_s << " s\n";
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const auto run0 = std::chrono::steady_clock::now();
+  int last_percent = -1;
+  auto progress = [&](std::int64_t done, std::int64_t total) {
+    const int percent = total > 0 ? static_cast<int>(100 * done / total) : 100;
+    if (quiet || percent == last_percent) return;
+    last_percent = percent;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
+    const double left = done > 0 ? el * static_cast<double>(total - done) / static_cast<double>(done) : 0;
+    const StepRecord& r = sim.lastRecord();
+    std::printf("\r%3d %%  t = %7.2f s  floes %lld  contacts %lld  fractures %lld  time left %s     ", percent,
+                r.time_s, static_cast<long long>(r.floes), static_cast<long long>(r.contacts),
+                static_cast<long long>(r.fractures), formatDuration(left).c_str());
+    std::fflush(stdout);
+  };
+  int rc = 0;
+  try {
+    sim.run(progress, &g_stop);
+  } catch (const SimulationDiverged& e) {
+    std::cerr << "\nicetank run: " << e.what() << "\n";
+    rc = 1;
+  }
+  sim.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
+  std::printf("\n");
+  if (g_stop) std::cout << "stopped by signal at step " << sim.stepsDone() << "; the output is complete up to it\n";
+  std::cout << "stage timings (total s, share):\n";
+  double sum = 0;
+  for (double t : sim.stageTimes()) sum += t;
+  for (std::size_t k = 0; k < kStageNames.size(); ++k)
+    std::printf("  %-15s %9.3f s  %5.1f %%\n", kStageNames[k], sim.stageTimes()[k],
+                sum > 0 ? 100.0 * sim.stageTimes()[k] / sum : 0.0);
+  const double simulated = sim.world().time_s;
+  std::printf("wall-clock %.2f s for %.2f s simulated: ratio simulated/wall = %.3f\n", wall, simulated,
+              wall > 0 ? simulated / wall : 0.0);
+  std::printf("fracture events: %zu, floes at end: %lld\n", sim.fractureEvents().size(),
+              static_cast<long long>(sim.world().floes.size()));
+  std::printf("state hash: 0x%016llx\n", static_cast<unsigned long long>(sim.stateHash()));
+  return rc;
 }
 
 }  // namespace icetank::cli

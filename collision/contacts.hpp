@@ -32,6 +32,10 @@ struct ContactBuffers {
   Buffer<double> impulse_normal_Ns{"contact.impulse_normal_Ns", 0};
   Buffer<double> impulse_tangent1_Ns{"contact.impulse_tangent1_Ns", 0};
   Buffer<double> impulse_tangent2_Ns{"contact.impulse_tangent2_Ns", 0};
+  // Manifold k is rows [manifold_offset(k), manifold_offset(k+1)), k < manifold_count: one convex piece
+  // pair of one body pair, at most 4 rows. Filled (and grown) by the narrow phase; resize() leaves it alone.
+  Buffer<std::int64_t> manifold_offset{"contact.manifold_offset", 1};
+  std::int64_t manifold_count = 0;
 
   std::int64_t size() const { return count_; }
   // Resizes every column to n rows (keeps the first min(old, n) rows). Geometric growth: no per-step

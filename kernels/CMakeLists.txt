@@ -11,3 +11,7 @@ add_library(icetank_kernels STATIC
 target_link_libraries(icetank_kernels
   PUBLIC icetank_options icetank_kokkos Eigen3::Eigen TBB::tbb
   PRIVATE icetank_warnings)
+# Mass properties of closed meshes (Sec. 4.1).
+target_sources(icetank_kernels PRIVATE mass_properties.cpp)
+# Fluid forces (Sec. 5.3.1), gravity and thrust (Sec. 5.3), time integration (Sec. 5.6).
+target_sources(icetank_kernels PRIVATE fluid_forces.cpp external_loads.cpp integrate.cpp)

@@ -51,6 +51,27 @@ void parallelFor(const char* label, Index n, const Body& body) {
   }
 }
 
+// Runs body(i) for i in [0, n) on the host when every item is heavy (tens of microseconds or more, e.g. one
+// fracture candidate with exact CGAL Booleans): no inline cutoff and grain 1, so even a few items spread over
+// the threads. Bodies may allocate and use host libraries; they still write only to their own index.
+template <class Body>
+void parallelForCoarse(const char* label, Index n, const Body& body) {
+  if (n <= 0) return;
+  if constexpr (detail::kKokkosIsParallel) {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<Kokkos::DefaultHostExecutionSpace>(0, n),
+                         [&](const Index i) { body(i); });
+  } else {
+    (void)label;
+    if (n == 1) {
+      body(0);
+      return;
+    }
+    tbb::parallel_for(tbb::blocked_range<Index>(0, n, 1), [&](const tbb::blocked_range<Index>& r) {
+      for (Index i = r.begin(); i != r.end(); ++i) body(i);
+    });
+  }
+}
+
 // Runs body(begin, end) over fixed blocks of `block` items; block boundaries never depend on threads.
 template <class Body>
 void parallelForBlocks(const char* label, Index n, Index block, const Body& body) {

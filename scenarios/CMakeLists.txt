@@ -12,5 +12,20 @@ add_custom_command(OUTPUT ${_embed}
 add_library(icetank_scenarios STATIC
   builtin.cpp
   ${_embed}
+  vessel_control/dp_controller.cpp
+  vessel_control/mooring.cpp
 )
 target_link_libraries(icetank_scenarios PUBLIC icetank_io icetank_fracture CGAL::CGAL PRIVATE icetank_warnings)
+# Parametric hull meshes (fluid mesh + convex collision pieces).
+target_sources(icetank_scenarios PRIVATE hulls.cpp)
+# Ice field generation (Metrikin Sec. 4.3): level, paper random, grid, size-distributed, dense, file.
+target_sources(icetank_scenarios PRIVATE
+  icefield/ice_field.cpp icefield/field_validation.cpp icefield/field_stats.cpp icefield/field_svg.cpp
+  icefield/convex_polygon.cpp icefield/spatial_grid.cpp icefield/candidate_polygon.cpp
+  icefield/property_distributions.cpp icefield/size_distribution.cpp icefield/level_ice.cpp
+  icefield/random_field.cpp icefield/grid_field.cpp icefield/size_distributed_field.cpp icefield/dense_field.cpp)
+# Benchmark scenes (perf/ drivers and collision tests): its own small target so that users of these scenes
+# need not build the whole scenario library; icetank_scenarios re-exports it.
+add_library(icetank_bench_scenes STATIC bench_scenes.cpp)
+target_link_libraries(icetank_bench_scenes PUBLIC icetank_kernels PRIVATE icetank_warnings)
+target_link_libraries(icetank_scenarios PUBLIC icetank_bench_scenes)

@@ -1,0 +1,101 @@
+#pragma once
+// Broad phase (Metrikin 2014, Sec. 5.1, first step): all pairs of bodies whose axis-aligned bounding boxes
+// overlap, for fields of up to 10^6 floes, in parallel and in a deterministic order.
+//
+// Floes go into a uniform 2D grid (xy) by the centre of their AABB; the cell size is the largest AABB extent
+// among "small" floes, so a floe's neighbours lie in the 3 x 3 block of cells around it and each floe-floe
+// pair is found exactly once, by its lower index. Floes much larger than the typical floe ("big": a level-ice
+// remnant, a giant floe) and all rigid bodies (vessel pieces, walls, level-ice pieces) are not inserted:
+// their AABBs are queried against the grid, so one large body does not blow up the cell size.
+//
+// Output convention: BodyPair{a, b} with a < b as handle values. Floe-floe: two floe indices. Floe-rigid:
+// a = floe handle, b = rigid handle (the rigid bit makes it larger). Rigid-rigid: lower body index first.
+// Pairs are sorted by (a, b) and unique, identical at any thread count. Buffers are members and keep their
+// capacity, so once the field settles no step reallocates.
+//
+// The AABBs are read, not computed: call FloeBuffers::updateAabbs() after integration. Rigid AABBs are
+// computed here per collision piece (a vessel's overall box would catch many floes no piece touches).
+#include "kernels/world/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace icetank {
+
+// A candidate pair for the narrow phase; a < b (see the header comment for the convention).
+struct BodyPair {
+  BodyHandle a = 0;
+  BodyHandle b = 0;
+  friend bool operator<(const BodyPair& x, const BodyPair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; }
+  friend bool operator==(const BodyPair& x, const BodyPair& y) { return x.a == y.a && x.b == y.b; }
+};
+
+// World AABB of one collision piece of a rigid body (level ice: the prism of piece k of its sheet).
+struct PieceAabb {
+  Eigen::Vector3d min_m, max_m;
+};
+
+// Number of collision pieces of rigid body `body` (level ice: the convex pieces of its sheet).
+std::size_t rigidPieceCount(const World& world, std::size_t body);
+// AABB of piece k of rigid body `body` at its current pose [m].
+PieceAabb rigidPieceAabb(const World& world, std::size_t body, std::size_t k);
+// Index into World::level_ice of the sheet whose body is `body`, or -1.
+int levelIceOfBody(const World& world, std::size_t body);
+
+class BroadPhase {
+ public:
+  struct Options {
+    // A floe whose AABB extent exceeds this multiple of the mean extent is "big" (queried, not inserted).
+    double big_floe_factor = 4.0;
+    // Always use the sorted-keys cell table (else a dense table is used when the grid is compact).
+    bool force_sorted_cells = false;
+  };
+
+  BroadPhase() = default;
+  explicit BroadPhase(const Options& options) : options_(options) {}
+
+  // Fills `pairs` (cleared first) with all overlapping pairs, sorted by (a, b). See the header comment.
+  void findPairs(const World& world, std::vector<BodyPair>& pairs);
+
+  double cellSize_m() const { return cell_m_; }                 // grid cell edge of the last call [m]
+  std::int64_t bigFloeCount() const { return static_cast<std::int64_t>(big_.size()); }  // last call
+  bool usedDenseCells() const { return dense_; }                // last call's cell table kind
+  // Bytes held by the broad phase's buffers per floe of the last call (for the performance figures).
+  double bytesPerFloe() const;
+
+ private:
+  struct CellEntry {
+    std::uint64_t cell;
+    std::uint32_t floe;
+  };
+  void chooseGrid(const World& world);
+  void buildCells(const World& world);
+  void floeFloePairs(const World& world, std::vector<BodyPair>& out);
+  void largeBodyPairs(const World& world);
+  // Calls emit(j) for every small floe j whose AABB overlaps [lo, hi]; cells visited in a fixed order.
+  template <class Emit>
+  void queryGrid(const World& world, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Emit& emit) const;
+  bool cellRange(std::uint64_t cell, std::int64_t& begin, std::int64_t& end) const;
+
+  Options options_;
+  double cell_m_ = 1.0;
+  double origin_x_ = 0, origin_y_ = 0;
+  std::int64_t nx_ = 1, ny_ = 1;
+  bool dense_ = true;
+  std::int64_t n_floes_ = 0;
+  std::vector<std::uint8_t> is_big_;          // per floe
+  std::vector<std::uint32_t> big_;            // indices of big floes, ascending
+  std::vector<std::uint64_t> floe_cell_;      // per floe: cell key of its AABB centre
+  std::vector<CellEntry> entries_;            // small floes sorted by (cell, floe)
+  std::vector<std::int64_t> cell_begin_;      // dense table: ncells + 1 offsets into entries_
+  std::vector<std::uint64_t> cell_keys_;      // sorted table: unique cells ...
+  std::vector<std::int64_t> cell_key_begin_;  // ... and their offsets (+1 sentinel)
+  std::vector<std::uint32_t> counts_;         // per floe: pairs found by its lower index
+  std::vector<std::int64_t> offsets_;         // exclusive scan of counts_
+  std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted
+  std::vector<BodyPair> extra_;               // pairs involving big floes or rigid bodies
+};
+
+}  // namespace icetank

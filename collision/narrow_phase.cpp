@@ -1,0 +1,248 @@
+#include "collision/narrow_phase.hpp"
+
+#include "collision/detail/body_pieces.hpp"
+#include "collision/detail/manifold.hpp"
+#include "collision/detail/sat.hpp"
+#include "kernels/parallel.hpp"
+
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace icetank {
+
+using namespace collision_detail;
+
+namespace {
+// Pairs per block: small enough to balance a field where a few vessel pairs cost far more than the rest.
+constexpr Index kPairsPerBlock = 32;
+
+bool axisLess(std::uint64_t xa, std::uint64_t xb, std::uint32_t xp, std::uint64_t ya, std::uint64_t yb,
+              std::uint32_t yp) {
+  if (xa != ya) return xa < ya;
+  if (xb != yb) return xb < yb;
+  return xp < yp;
+}
+
+ContactPair rigidSide(BodyRole role) {
+  return role == BodyRole::Wall || role == BodyRole::LevelIce ? ContactPair::IceBoundary : ContactPair::IceStructure;
+}
+}  // namespace
+
+ContactPair contactPairKind(const World& world, BodyHandle a, BodyHandle b) {
+  if (!isRigid(a) && !isRigid(b)) return ContactPair::IceIce;
+  if (!isRigid(a)) return rigidSide(world.bodies[handleIndex(b)].role);
+  if (!isRigid(b)) return rigidSide(world.bodies[handleIndex(a)].role);
+  const BodyRole ra = world.bodies[handleIndex(a)].role, rb = world.bodies[handleIndex(b)].role;
+  if (ra == BodyRole::LevelIce || rb == BodyRole::LevelIce) return ContactPair::IceStructure;   // sheet-vessel
+  if (ra == BodyRole::Wall || rb == BodyRole::Wall) return ContactPair::IceBoundary;
+  return ContactPair::IceStructure;
+}
+
+void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
+  // Box2D/Bullet's plane-space choice: when |n.x| >= 1/sqrt(3), t1 lies in the xy plane, else in the yz plane;
+  // never degenerate, and a function of n alone (so the same bits at any thread count).
+  if (std::abs(n.x()) >= 0.57735026918962573) t1 = Eigen::Vector3d(n.y(), -n.x(), 0.0);
+  else t1 = Eigen::Vector3d(0.0, n.z(), -n.y());
+  t1.normalize();
+  t2 = n.cross(t1);
+}
+
+const NarrowPhase::AxisEntry* NarrowPhase::findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces) const {
+  const auto it = std::lower_bound(axis_cache_.begin(), axis_cache_.end(), 0, [&](const AxisEntry& e, int) {
+    return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, pieces);
+  });
+  if (it == axis_cache_.end() || it->key_a != ka || it->key_b != kb || it->pieces != pieces) return nullptr;
+  return &*it;
+}
+
+void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& block) const {
+  const BodyPieces A = bodyPieces(world, pair.a);
+  const BodyPieces B = bodyPieces(world, pair.b);
+  const std::uint64_t ka = stableKey(world, pair.a), kb = stableKey(world, pair.b);
+  const auto kind = static_cast<std::uint8_t>(contactPairKind(world, pair.a, pair.b));
+  for (int pa = 0; pa < A.count; ++pa) {
+    const ConvexShape sa = pieceShape(A, pa);
+    Eigen::Vector3d ca;
+    double ra;
+    boundingSphere(sa, ca, ra);
+    for (int pb = 0; pb < B.count; ++pb) {
+      const ConvexShape sb = pieceShape(B, pb);
+      Eigen::Vector3d cb;
+      double rb;
+      boundingSphere(sb, cb, rb);
+      const double reach = ra + rb + kContactBreaking_m;
+      if ((ca - cb).squaredNorm() > reach * reach) continue;
+      ++block.stats.piece_pairs;
+      const std::uint32_t pieces = static_cast<std::uint32_t>(pa) << 16 | static_cast<std::uint32_t>(pb);
+      Eigen::Vector3d hint_axis;
+      const Eigen::Vector3d* hint = nullptr;
+      if (options_.use_axis_cache) {
+        if (const AxisEntry* e = findAxis(ka, kb, pieces)) {
+          hint_axis = Eigen::Vector3d(e->axis[0], e->axis[1], e->axis[2]);
+          hint = &hint_axis;
+        }
+      }
+      const SatResult sat = satQuery(sa, sb, hint, options_.use_prism_fast_path);
+      block.stats.axes_tested += sat.axes_tested;
+      if (sat.separated) {
+        if (hint && sat.axes_tested == 1) ++block.stats.cache_early_outs;
+        if (options_.use_axis_cache) block.axes.push_back({ka, kb, pieces, {sat.axis.x(), sat.axis.y(), sat.axis.z()}});
+        continue;
+      }
+      Manifold m;
+      buildManifold(sa, sb, sat, m);
+      if (m.count == 0) continue;
+      ++block.stats.manifolds;
+      for (int k = 0; k < m.count; ++k) {
+        const ManifoldPoint& p = m.points[k];
+        Staged s;
+        s.a = pair.a;
+        s.b = pair.b;
+        s.key_a = ka;
+        s.key_b = kb;
+        for (int c = 0; c < 3; ++c) {
+          s.point_a[c] = p.point_a_m[c];
+          s.point_b[c] = p.point_b_m[c];
+          s.normal[c] = m.normal[c];
+        }
+        s.depth = p.depth_m;
+        s.feature = p.feature_id;
+        s.kind = kind;
+        s.manifold_start = k == 0 ? 1 : 0;
+        block.contacts.push_back(s);
+      }
+    }
+  }
+}
+
+void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair>& pairs, ContactBuffers& out,
+                                  const ContactCache* warm) {
+  const Index n_pairs = static_cast<Index>(pairs.size());
+  const Index n_blocks = (n_pairs + kPairsPerBlock - 1) / kPairsPerBlock;
+  if (static_cast<Index>(blocks_.size()) < n_blocks) blocks_.resize(static_cast<std::size_t>(n_blocks));
+  Block* const blocks = blocks_.data();
+  const BodyPair* const pp = pairs.data();
+
+  // 1. Count: each fixed block of pairs stages its contacts and separating axes (host-side staging; a
+  //    device build would run the SAT twice instead, once to count and once to fill).
+  parallelForBlocks("icetank::narrow_phase::sat", n_pairs, kPairsPerBlock, [&](Index begin, Index end) {
+    Block& blk = blocks[begin / kPairsPerBlock];
+    blk.contacts.clear();
+    blk.axes.clear();
+    blk.stats = Stats{};
+    for (Index i = begin; i < end; ++i) processPair(world, pp[i], blk);
+  });
+
+  // 2. Scan the block counts (rows, manifolds) and sum the counters in block order.
+  block_rows_.resize(static_cast<std::size_t>(n_blocks) + 1);
+  block_manifolds_.resize(static_cast<std::size_t>(n_blocks) + 1);
+  stats_ = Stats{};
+  std::int64_t rows = 0, manifolds = 0, axes = 0;
+  for (Index k = 0; k < n_blocks; ++k) {
+    const Block& blk = blocks[k];
+    block_rows_[static_cast<std::size_t>(k)] = rows;
+    block_manifolds_[static_cast<std::size_t>(k)] = manifolds;
+    rows += static_cast<std::int64_t>(blk.contacts.size());
+    manifolds += blk.stats.manifolds;
+    axes += static_cast<std::int64_t>(blk.axes.size());
+    stats_.piece_pairs += blk.stats.piece_pairs;
+    stats_.cache_early_outs += blk.stats.cache_early_outs;
+    stats_.axes_tested += blk.stats.axes_tested;
+  }
+  block_rows_[static_cast<std::size_t>(n_blocks)] = rows;
+  block_manifolds_[static_cast<std::size_t>(n_blocks)] = manifolds;
+  stats_.contacts = rows;
+  stats_.manifolds = manifolds;
+
+  // 3. Fill the columns.
+  out.resize(rows);
+  if (static_cast<std::int64_t>(out.manifold_offset.extent(0)) < manifolds + 1)
+    Kokkos::resize(out.manifold_offset, static_cast<std::size_t>(manifolds + manifolds / 2 + 64));
+  out.manifold_count = manifolds;
+  const auto body_a = out.body_a;
+  const auto body_b = out.body_b;
+  const auto point_a = out.point_a_m;
+  const auto point_b = out.point_b_m;
+  const auto normal = out.normal;
+  const auto tangent1 = out.tangent1;
+  const auto tangent2 = out.tangent2;
+  const auto depth = out.depth_m;
+  const auto limit = out.impulse_limit_Ns;
+  const auto patch = out.patch_id;
+  const auto feature = out.feature_id;
+  const auto pair_kind = out.pair_kind;
+  const auto correction = out.position_correction;
+  const auto jn = out.impulse_normal_Ns;
+  const auto j1 = out.impulse_tangent1_Ns;
+  const auto j2 = out.impulse_tangent2_Ns;
+  const auto manifold_offset = out.manifold_offset;
+  const std::int64_t* const row0 = block_rows_.data();
+  const std::int64_t* const man0 = block_manifolds_.data();
+  block_warm_.assign(static_cast<std::size_t>(n_blocks), 0);
+  std::int64_t* const warm_count = block_warm_.data();
+  parallelFor("icetank::narrow_phase::fill", n_blocks, [&](Index k) {
+    const Block& blk = blocks[k];
+    std::int64_t r = row0[k], m = man0[k], found = 0;
+    for (const Staged& s : blk.contacts) {
+      if (s.manifold_start) manifold_offset(m++) = r;
+      body_a(r) = s.a;
+      body_b(r) = s.b;
+      const Eigen::Vector3d n(s.normal[0], s.normal[1], s.normal[2]);
+      Eigen::Vector3d t1, t2;
+      contactTangents(n, t1, t2);
+      for (int c = 0; c < 3; ++c) {
+        point_a(r, c) = s.point_a[c];
+        point_b(r, c) = s.point_b[c];
+        normal(r, c) = s.normal[c];
+      }
+      store3(tangent1, r, t1);
+      store3(tangent2, r, t2);
+      depth(r) = s.depth;
+      limit(r) = kUnlimitedImpulse;
+      patch(r) = -1;
+      feature(r) = s.feature;
+      pair_kind(r) = s.kind;
+      correction(r) = 1;
+      ContactCache::Impulses imp;
+      if (warm && warm->find(s.key_a, s.key_b, s.feature, imp)) {
+        ++found;
+      } else {
+        imp = ContactCache::Impulses{};
+      }
+      jn(r) = imp.normal_Ns;
+      j1(r) = imp.tangent1_Ns;
+      j2(r) = imp.tangent2_Ns;
+      ++r;
+    }
+    warm_count[k] = found;
+  });
+  manifold_offset(manifolds) = rows;
+  for (std::int64_t c : block_warm_) stats_.warm_started += c;
+
+  // 4. The new separating-axis cache: blocks in order. Stable keys grow with the pair order (floe ids grow
+  //    with index), so the concatenation is normally sorted already; sort only if it is not.
+  axis_next_.clear();
+  if (options_.use_axis_cache) {
+    axis_next_.reserve(static_cast<std::size_t>(axes));
+    for (Index k = 0; k < n_blocks; ++k)
+      axis_next_.insert(axis_next_.end(), blocks[k].axes.begin(), blocks[k].axes.end());
+    const auto less = [](const AxisEntry& x, const AxisEntry& y) {
+      return axisLess(x.key_a, x.key_b, x.pieces, y.key_a, y.key_b, y.pieces);
+    };
+    if (!std::is_sorted(axis_next_.begin(), axis_next_.end(), less))
+      tbb::parallel_sort(axis_next_.begin(), axis_next_.end(), less);   // keys are unique: deterministic
+  }
+  axis_cache_.swap(axis_next_);
+}
+
+double NarrowPhase::bytesHeld() const {
+  double bytes = static_cast<double>((axis_cache_.capacity() + axis_next_.capacity()) * sizeof(AxisEntry) +
+                                     (block_rows_.capacity() + block_manifolds_.capacity()) * sizeof(std::int64_t));
+  for (const Block& b : blocks_)
+    bytes += static_cast<double>(b.contacts.capacity() * sizeof(Staged) + b.axes.capacity() * sizeof(AxisEntry));
+  return bytes;
+}
+
+}  // namespace icetank

@@ -1,0 +1,98 @@
+#pragma once
+// Narrow phase (Metrikin 2014, Sec. 5.1): for every broad-phase pair, every pair of their convex pieces is
+// tested with the separating-axis theorem (zero margin, penetration depth = the minimum overlap), and the
+// touching ones get a contact manifold of at most 4 points (collision/detail/sat.hpp, manifold.hpp).
+//
+// Output (ContactBuffers, conventions in collision/contacts.hpp): rows in pair order, then piece-pair order,
+// then manifold order, so the output is the same at any thread count. Per row: body_a, body_b (as in the
+// BodyPair), witness points on each surface, normal from a to b, tangent1/tangent2 (a deterministic
+// orthonormal basis), depth_m = (point_a - point_b) . normal, impulse_limit_Ns = +inf, patch_id = -1,
+// feature_id (stable while the same features touch), pair_kind (ice-ice for floe-floe, ice-structure for
+// floe-vessel and level ice-vessel, ice-boundary for floe-wall and floe-level ice), position_correction = 1,
+// and the impulses of the warm-start cache (zero where it has none).
+//
+// Parallel over fixed blocks of pairs: each block stages its contacts, an exclusive scan of the block
+// counts gives the rows, and a second parallel pass writes the columns (count / scan / fill).
+//
+// Separating-axis cache: for every piece pair found separated, the axis is kept (keyed by stable body keys
+// and piece indices); next step's SAT tries it first and stops when it still separates.
+#include "collision/broad_phase.hpp"
+#include "collision/contact_cache.hpp"
+#include "collision/contacts.hpp"
+#include "kernels/world/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace icetank {
+
+// Pair kind of two bodies for the contact property table (World::contact).
+ContactPair contactPairKind(const World& world, BodyHandle a, BodyHandle b);
+
+// Deterministic orthonormal tangents of a unit normal: t2 = n x t1.
+void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
+
+class NarrowPhase {
+ public:
+  struct Options {
+    bool use_axis_cache = true;        // start the SAT with last step's separating axis
+    bool use_prism_fast_path = true;   // face axes only for two upright prisms
+  };
+  // Counters of the last call (for the performance figures and tests).
+  struct Stats {
+    std::int64_t piece_pairs = 0;       // piece pairs that passed the bounding-sphere test
+    std::int64_t cache_early_outs = 0;  // of those, separated by the cached axis
+    std::int64_t axes_tested = 0;
+    std::int64_t manifolds = 0;
+    std::int64_t contacts = 0;
+    std::int64_t warm_started = 0;      // contacts that found impulses in the cache
+  };
+
+  NarrowPhase() = default;
+  explicit NarrowPhase(const Options& options) : options_(options) {}
+
+  // Fills `out` (all rows replaced) with the contacts of `pairs`; impulses from `warm` when given.
+  void computeContacts(const World& world, const std::vector<BodyPair>& pairs, ContactBuffers& out,
+                       const ContactCache* warm = nullptr);
+
+  const Stats& stats() const { return stats_; }
+  Options& options() { return options_; }
+  void clearAxisCache() { axis_cache_.clear(); }
+  std::int64_t axisCacheSize() const { return static_cast<std::int64_t>(axis_cache_.size()); }
+  // Bytes held by the staging and cache buffers per contact of the last call.
+  double bytesHeld() const;
+
+ private:
+  struct AxisEntry {
+    std::uint64_t key_a, key_b;
+    std::uint32_t pieces;   // piece_a << 16 | piece_b
+    double axis[3];
+  };
+  struct Staged {
+    BodyHandle a, b;
+    std::uint64_t key_a, key_b;
+    double point_a[3], point_b[3], normal[3];
+    double depth;
+    std::uint32_t feature;
+    std::uint8_t kind;
+    std::uint8_t manifold_start;   // 1 on the first row of a manifold
+  };
+  struct Block {
+    std::vector<Staged> contacts;
+    std::vector<AxisEntry> axes;
+    Stats stats;
+  };
+  void processPair(const World& world, const BodyPair& pair, Block& block) const;
+  const AxisEntry* findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces) const;
+
+  Options options_;
+  Stats stats_;
+  std::vector<Block> blocks_;
+  std::vector<std::int64_t> block_rows_, block_manifolds_, block_warm_;
+  std::vector<AxisEntry> axis_cache_;
+  std::vector<AxisEntry> axis_next_;
+};
+
+}  // namespace icetank

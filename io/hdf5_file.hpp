@@ -1,0 +1,113 @@
+#pragma once
+// The one thin wrapper over the HDF5 C++ API (shared/STYLE.md rule 8: each third-party C API is wrapped
+// once). Nobody else includes H5Cpp.h: this header hides it behind a pimpl, every HDF5 error becomes a typed
+// Hdf5Error that names the file and the object, and the file is closed by RAII (close() is idempotent and
+// called from the destructor, so a run that stops early still leaves a readable file; see io/result_writer).
+//
+// Datasets are row-major arrays of rows x cols (cols = 1 gives a 1-D dataset). Element types are mapped
+// from C++ types by Hdf5Scalar; strings are variable-length UTF-8 attributes.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace icetank {
+
+// Any failure inside HDF5: what() names the file, the object path and HDF5's own message.
+class Hdf5Error : public std::runtime_error {
+ public:
+  Hdf5Error(const std::string& file, const std::string& object, const std::string& problem);
+};
+
+// Element types a dataset may hold.
+enum class Hdf5Scalar : std::uint8_t { F64, I64, U64, I32, U32, U16, U8 };
+
+template <class T> struct Hdf5ScalarOf;
+template <> struct Hdf5ScalarOf<double> { static constexpr Hdf5Scalar value = Hdf5Scalar::F64; };
+template <> struct Hdf5ScalarOf<std::int64_t> { static constexpr Hdf5Scalar value = Hdf5Scalar::I64; };
+template <> struct Hdf5ScalarOf<std::uint64_t> { static constexpr Hdf5Scalar value = Hdf5Scalar::U64; };
+template <> struct Hdf5ScalarOf<std::int32_t> { static constexpr Hdf5Scalar value = Hdf5Scalar::I32; };
+template <> struct Hdf5ScalarOf<std::uint32_t> { static constexpr Hdf5Scalar value = Hdf5Scalar::U32; };
+template <> struct Hdf5ScalarOf<std::uint16_t> { static constexpr Hdf5Scalar value = Hdf5Scalar::U16; };
+template <> struct Hdf5ScalarOf<std::uint8_t> { static constexpr Hdf5Scalar value = Hdf5Scalar::U8; };
+
+class Hdf5File {
+ public:
+  enum class Mode { Create, ReadOnly };   // Create truncates an existing file
+  Hdf5File(const std::string& path, Mode mode);
+  ~Hdf5File();                            // closes (never throws)
+  Hdf5File(Hdf5File&&) noexcept;
+  Hdf5File& operator=(Hdf5File&&) noexcept;
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
+
+  const std::string& path() const { return path_; }
+  bool isOpen() const;
+  void flush();                           // H5Fflush of the whole file: what is written survives a crash
+  void close();                           // idempotent
+
+  // ---- groups and links ----
+  void createGroup(const std::string& group_path);              // creates missing parents too
+  bool exists(const std::string& object_path) const;            // group or dataset, any depth
+  std::vector<std::string> listGroup(const std::string& group_path) const;   // member names, sorted
+
+  // ---- attributes (on a group or dataset; "/" is the root) ----
+  void setAttribute(const std::string& object_path, const std::string& name, const std::string& value);
+  void setAttribute(const std::string& object_path, const std::string& name, double value);
+  void setAttribute(const std::string& object_path, const std::string& name, std::int64_t value);
+  bool hasAttribute(const std::string& object_path, const std::string& name) const;
+  std::string stringAttribute(const std::string& object_path, const std::string& name) const;
+  double doubleAttribute(const std::string& object_path, const std::string& name) const;
+  std::int64_t intAttribute(const std::string& object_path, const std::string& name) const;
+
+  // ---- fixed-size datasets: chunked and deflate-compressed (level 0: none), parents created ----
+  template <class T>
+  void writeDataset(const std::string& path, const T* data, std::uint64_t rows, std::uint64_t cols = 1,
+                    int deflate_level = 4) {
+    writeRaw(path, Hdf5ScalarOf<T>::value, data, rows, cols, deflate_level);
+  }
+  template <class T>
+  void writeDataset(const std::string& path, const std::vector<T>& data, std::uint64_t cols = 1,
+                    int deflate_level = 4) {
+    writeRaw(path, Hdf5ScalarOf<T>::value, data.data(), data.size() / cols, cols, deflate_level);
+  }
+
+  // ---- extendible datasets (time series, events): rows grow, cols fixed ----
+  template <class T>
+  void createAppendable(const std::string& path, std::uint64_t cols, std::uint64_t chunk_rows,
+                        int deflate_level = 4) {
+    createAppendableRaw(path, Hdf5ScalarOf<T>::value, cols, chunk_rows, deflate_level);
+  }
+  template <class T>
+  void appendRows(const std::string& path, const T* data, std::uint64_t rows) {
+    appendRaw(path, Hdf5ScalarOf<T>::value, data, rows);
+  }
+
+  // ---- reading ----
+  std::vector<std::uint64_t> shape(const std::string& path) const;   // dataset extents
+  template <class T>
+  std::vector<T> read(const std::string& path, std::vector<std::uint64_t>* shape_out = nullptr) const {
+    const std::vector<std::uint64_t> s = shape(path);
+    std::uint64_t n = 1;
+    for (std::uint64_t d : s) n *= d;
+    std::vector<T> out(static_cast<std::size_t>(n));
+    readRaw(path, Hdf5ScalarOf<T>::value, out.data(), n);
+    if (shape_out) *shape_out = s;
+    return out;
+  }
+
+ private:
+  void writeRaw(const std::string& path, Hdf5Scalar type, const void* data, std::uint64_t rows, std::uint64_t cols,
+                int deflate_level);
+  void createAppendableRaw(const std::string& path, Hdf5Scalar type, std::uint64_t cols, std::uint64_t chunk_rows,
+                           int deflate_level);
+  void appendRaw(const std::string& path, Hdf5Scalar type, const void* data, std::uint64_t rows);
+  void readRaw(const std::string& path, Hdf5Scalar type, void* data, std::uint64_t count) const;
+
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string path_;
+};
+
+}  // namespace icetank

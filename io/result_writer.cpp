@@ -1,0 +1,447 @@
+// The result facade (see result_writer.hpp; file layout in docs/output.md).
+#include "io/result_writer.hpp"
+
+#include "icetank_build_info.hpp"
+#include "io/input_error.hpp"
+#include "io/xdmf_writer.hpp"
+#include "kernels/parallel.hpp"
+#include "kernels/runtime.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <system_error>
+
+namespace icetank {
+
+namespace {
+
+// The time-series vectors of /timeseries, one (n x 3) dataset each, named with their unit.
+struct SeriesVector {
+  const char* dataset;
+  const char* units;
+  Eigen::Vector3d StepRecord::*member;
+};
+constexpr SeriesVector kSeriesVectors[] = {
+    {"contact_force_N", "N", &StepRecord::contact_force_N},
+    {"contact_torque_Nm", "N m", &StepRecord::contact_torque_Nm},
+    {"joint_force_N", "N", &StepRecord::joint_force_N},
+    {"joint_torque_Nm", "N m", &StepRecord::joint_torque_Nm},
+    {"hull_torque_Nm", "N m", &StepRecord::hull_torque_Nm},
+    {"thrust_force_N", "N", &StepRecord::thrust_force_N},
+    {"thrust_torque_Nm", "N m", &StepRecord::thrust_torque_Nm},
+    {"mooring_force_N", "N", &StepRecord::mooring_force_N},
+    {"position_m", "m", &StepRecord::position_m},
+    {"rpy_rad", "rad", &StepRecord::rpy_rad},
+    {"velocity_mps", "m/s", &StepRecord::velocity_mps},
+    {"angular_velocity_radps", "rad/s", &StepRecord::angular_velocity_radps},
+    {"rpy_rates_radps", "rad/s", &StepRecord::rpy_rates_radps},
+};
+
+// The per-step counters of /counters (all stored as float64 or int64).
+struct IntCounter {
+  const char* dataset;
+  std::int64_t StepRecord::*member;
+};
+constexpr IntCounter kIntCounters[] = {
+    {"floes", &StepRecord::floes},         {"contacts", &StepRecord::contacts},
+    {"vessel_contacts", &StepRecord::vessel_contacts}, {"patches", &StepRecord::patches},
+    {"fractures", &StepRecord::fractures},
+};
+
+constexpr std::uint64_t kSeriesChunkRows = 1024;
+constexpr int kSeriesDeflate = 4;
+constexpr int kSnapshotDeflate = 1;   // snapshots are large: favour speed, outlines compress little anyway
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string snapshotGroup(std::int64_t step) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "/snapshots/%06lld", static_cast<long long>(step));
+  return buf;
+}
+
+using CgalPoint = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+
+}  // namespace
+
+FloeSnapshot captureSnapshot(const World& world) {
+  const FloeBuffers& f = world.floes;
+  const Index n = f.size();
+  FloeSnapshot s;
+  s.time_s = world.time_s;
+  s.step = world.step;
+  const std::size_t un = static_cast<std::size_t>(n);
+  s.id.resize(un);
+  s.parent_id.resize(un);
+  s.generation.resize(un);
+  s.position_m.resize(3 * un);
+  s.orientation.resize(4 * un);
+  s.velocity_mps.resize(3 * un);
+  s.angular_velocity_radps.resize(3 * un);
+  s.thickness_m.resize(un);
+  s.speed_mps.resize(un);
+  s.vertex_offset.assign(un + 1, 0);
+  for (Index i = 0; i <= n; ++i)
+    s.vertex_offset[static_cast<std::size_t>(i)] = f.vertex_offset(i) - f.vertex_offset(0);
+  s.vertices_m.resize(2 * s.vertex_offset[un]);
+
+  // Copy Views to locals before the kernel (Cabana style); each index writes only its own rows.
+  const auto pos = f.position_m;
+  const auto ori = f.orientation;
+  const auto vel = f.velocity_mps;
+  const auto omega = f.angular_velocity_radps;
+  const auto thick = f.thickness_m;
+  const auto ids = f.id;
+  const auto parents = f.parent_id;
+  const auto gen = f.generation;
+  const auto voff = f.vertex_offset;
+  const auto verts = f.vertices_m;
+  FloeSnapshot* out = &s;
+  parallelFor("icetank::io::capture_snapshot", n, [=](Index i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    out->id[u] = ids(i);
+    out->parent_id[u] = parents(i);
+    out->generation[u] = gen(i);
+    for (int k = 0; k < 3; ++k) {
+      out->position_m[3 * u + k] = pos(i, k);
+      out->velocity_mps[3 * u + k] = vel(i, k);
+      out->angular_velocity_radps[3 * u + k] = omega(i, k);
+    }
+    for (int k = 0; k < 4; ++k) out->orientation[4 * u + k] = ori(i, k);
+    out->thickness_m[u] = thick(i);
+    out->speed_mps[u] = std::sqrt(vel(i, 0) * vel(i, 0) + vel(i, 1) * vel(i, 1) + vel(i, 2) * vel(i, 2));
+    // Top-view outline: body-frame polygon at mid-thickness, rotated and moved (as FloeBuffers::outlineWorld).
+    const Eigen::Quaterniond q = loadQuat(ori, i);
+    const Eigen::Vector3d p = load3(pos, i);
+    std::size_t w = out->vertex_offset[u];
+    for (std::uint32_t k = voff(i); k < voff(i + 1); ++k, ++w) {
+      const Eigen::Vector3d v = p + q * Eigen::Vector3d(verts(k, 0), verts(k, 1), 0.0);
+      out->vertices_m[2 * w] = v.x();
+      out->vertices_m[2 * w + 1] = v.y();
+    }
+  });
+
+  if (world.vessel >= 0) {
+    const RigidBody& b = world.bodies[static_cast<std::size_t>(world.vessel)];
+    s.has_vessel = true;
+    s.vessel_position_m = b.position_m;
+    s.vessel_orientation = b.orientation;
+    s.vessel_velocity_mps = b.velocity_mps;
+  }
+  for (const LevelIce& li : world.level_ice) {
+    for (const auto& v : li.outline_m) {
+      s.level_ice_vertices_m.push_back(v.x());
+      s.level_ice_vertices_m.push_back(v.y());
+    }
+    s.level_ice_offset.push_back(s.level_ice_vertices_m.size() / 2);
+  }
+  return s;
+}
+
+VesselGeometry captureVesselGeometry(const World& world) {
+  VesselGeometry g;
+  if (world.vessel < 0) return g;
+  const RigidBody& b = world.bodies[static_cast<std::size_t>(world.vessel)];
+  g.present = true;
+  g.name = b.name;
+  for (const ConvexPolyhedron& piece : b.collision_pieces) {
+    std::vector<CgalPoint> xy, hull;
+    for (const auto& v : piece.vertices_m) {
+      g.piece_vertices_m.insert(g.piece_vertices_m.end(), {v.x(), v.y(), v.z()});
+      xy.emplace_back(v.x(), v.y());
+    }
+    g.piece_vertex_offset.push_back(g.piece_vertices_m.size() / 3);
+    for (std::size_t f = 0; f + 1 < piece.face_vertex_offset.size(); ++f) {
+      for (std::uint32_t k = piece.face_vertex_offset[f]; k < piece.face_vertex_offset[f + 1]; ++k)
+        g.face_vertices.push_back(piece.face_vertices[k]);
+      g.face_offset.push_back(g.face_vertices.size());
+    }
+    g.piece_face_offset.push_back(g.face_offset.size() - 1);
+    // Footprint: the convex hull of the piece's projection on the body xy plane (CCW, CGAL).
+    CGAL::convex_hull_2(xy.begin(), xy.end(), std::back_inserter(hull));
+    for (const auto& p : hull) g.footprint_m.insert(g.footprint_m.end(), {p.x(), p.y()});
+    g.footprint_offset.push_back(g.footprint_m.size() / 2);
+  }
+  if (b.fluid_mesh) {
+    for (const auto& v : b.fluid_mesh->vertices_m) g.fluid_vertices_m.insert(g.fluid_vertices_m.end(), {v.x(), v.y(), v.z()});
+    for (const auto& t : b.fluid_mesh->triangles) g.fluid_triangles.insert(g.fluid_triangles.end(), {t[0], t[1], t[2]});
+  }
+  return g;
+}
+
+ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads) : scenario_(scenario) {
+  const OutputSettings& o = scenario_.output;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec)
+    throw InputError(scenario_.source_path, "/scenario/output/directory",
+                     "cannot create output folder '" + out_dir + "': " + ec.message());
+  if (!o.csv_file.empty()) {
+    csv_path_ = (fs::path(out_dir) / o.csv_file).string();
+    csv_ = std::make_unique<CsvWriter>(csv_path_, o.digits, o.channels, scenario_.source_path);
+  } else {
+    resolveChannelGroups(o.channels, scenario_.source_path);   // still reject a wrong channel name
+  }
+  if (o.hdf5_file.empty()) return;
+
+  hdf5_path_ = (fs::path(out_dir) / o.hdf5_file).string();
+  xdmf_path_ = (fs::path(hdf5_path_).replace_extension(".xmf")).string();
+  h5_ = std::make_unique<Hdf5File>(hdf5_path_, Hdf5File::Mode::Create);
+  xdmf_ = std::make_unique<XdmfWriter>(xdmf_path_, fs::path(hdf5_path_).filename().string());
+
+  Hdf5File& h = *h5_;
+  h.setAttribute("/", "format", std::string("icetank-result"));
+  h.setAttribute("/", "format_version", std::int64_t{1});
+  h.setAttribute("/", "scenario_xml", scenario_.source_text);
+  h.setAttribute("/", "scenario_path", scenario_.source_path);
+  h.setAttribute("/", "icetank_version", std::string(ICETANK_VERSION));
+  h.setAttribute("/", "build_type", std::string(ICETANK_BUILD_TYPE));
+  h.setAttribute("/", "compiler", std::string(ICETANK_COMPILER));
+  h.setAttribute("/", "execution_space", Runtime::executionSpaceDescription());
+  h.setAttribute("/", "threads", std::int64_t{threads});
+  h.setAttribute("/", "seed", static_cast<std::int64_t>(scenario_.simulation.seed));
+  h.setAttribute("/", "start_time", utcNow());
+  h.setAttribute("/", "time_step_s", scenario_.simulation.time_step_s);
+  h.setAttribute("/", "snapshot_interval_steps", std::int64_t{o.snapshot_interval_steps});
+  h.createGroup("/tank");
+  h.setAttribute("/tank", "length_m", scenario_.scene.tank.length_m);
+  h.setAttribute("/tank", "width_m", scenario_.scene.tank.width_m);
+  h.setAttribute("/tank", "depth_m", scenario_.scene.tank.depth_m);
+  h.setAttribute("/tank", "walls", std::int64_t{scenario_.scene.tank.walls ? 1 : 0});
+  h.createGroup("/snapshots");
+  createTimeSeries();
+  h.flush();
+  xdmf_->write();
+}
+
+ResultWriter::~ResultWriter() {
+  try {
+    close();
+  } catch (...) {
+    // Never throw from a destructor (it may run during unwinding); the flushed data is on disk.
+  }
+}
+
+void ResultWriter::createTimeSeries() {
+  Hdf5File& h = *h5_;
+  auto series = [&](const std::string& path, const char* units, bool is_int, std::uint64_t cols) {
+    if (is_int) h.createAppendable<std::int64_t>(path, cols, kSeriesChunkRows, kSeriesDeflate);
+    else h.createAppendable<double>(path, cols, kSeriesChunkRows, kSeriesDeflate);
+    h.setAttribute(path, "units", std::string(units));
+  };
+  series("/timeseries/time_s", "s", false, 1);
+  series("/timeseries/step", "1", true, 1);
+  for (const SeriesVector& v : kSeriesVectors) series(std::string("/timeseries/") + v.dataset, v.units, false, 3);
+  for (const IntCounter& c : kIntCounters) series(std::string("/counters/") + c.dataset, "1", true, 1);
+  series("/counters/solver_iterations", "1", true, 1);
+  series("/counters/solver_residual_mps", "m/s", false, 1);
+  series("/counters/kinetic_energy_J", "J", false, 1);
+  for (const char* stage : kStageNames) series(std::string("/timings/") + stage + "_s", "s", false, 1);
+  // Fracture events (Sec. 5.5): children as flat ids + offsets (offsets start with a 0 row).
+  series("/events/fracture/time_s", "s", false, 1);
+  series("/events/fracture/parent_id", "1", true, 1);   // int64 view of the uint64 id; ~0 reads as -1
+  series("/events/fracture/level_ice", "1", true, 1);
+  series("/events/fracture/mode", "0 crushing, 1 splitting, 2 bending", true, 1);
+  series("/events/fracture/load_N", "N", false, 1);
+  series("/events/fracture/children_ids", "1", true, 1);
+  series("/events/fracture/children_offset", "1", true, 1);
+  const std::int64_t zero = 0;
+  h.appendRows("/events/fracture/children_offset", &zero, 1);
+}
+
+void ResultWriter::writeStep(const StepRecord& record) {
+  if (csv_) csv_->writeRow(record);
+  ++steps_written_;
+  if (!h5_) return;
+  pending_steps_.push_back(record);
+  if (static_cast<int>(pending_steps_.size()) >= kFlushEverySteps) flush();
+}
+
+bool ResultWriter::snapshotDue(std::int64_t step) const {
+  const int every = scenario_.output.snapshot_interval_steps;
+  return h5_ && every > 0 && step % every == 0;
+}
+
+void ResultWriter::appendPending() {
+  Hdf5File& h = *h5_;
+  const std::size_t n = pending_steps_.size();
+  if (n > 0) {
+    std::vector<double> col(n), vec(3 * n);
+    std::vector<std::int64_t> icol(n);
+    auto putD = [&](const std::string& path, auto get) {
+      for (std::size_t r = 0; r < n; ++r) col[r] = get(pending_steps_[r]);
+      h.appendRows(path, col.data(), n);
+    };
+    auto putI = [&](const std::string& path, auto get) {
+      for (std::size_t r = 0; r < n; ++r) icol[r] = static_cast<std::int64_t>(get(pending_steps_[r]));
+      h.appendRows(path, icol.data(), n);
+    };
+    putD("/timeseries/time_s", [](const StepRecord& r) { return r.time_s; });
+    putI("/timeseries/step", [](const StepRecord& r) { return r.step; });
+    for (const SeriesVector& v : kSeriesVectors) {
+      for (std::size_t r = 0; r < n; ++r)
+        for (int k = 0; k < 3; ++k) vec[3 * r + k] = (pending_steps_[r].*(v.member))[k];
+      h.appendRows(std::string("/timeseries/") + v.dataset, vec.data(), n);
+    }
+    for (const IntCounter& c : kIntCounters)
+      putI(std::string("/counters/") + c.dataset, [&](const StepRecord& r) { return r.*(c.member); });
+    putI("/counters/solver_iterations", [](const StepRecord& r) { return r.solver_iterations; });
+    putD("/counters/solver_residual_mps", [](const StepRecord& r) { return r.solver_residual; });
+    putD("/counters/kinetic_energy_J", [](const StepRecord& r) { return r.kinetic_energy_J; });
+    for (std::size_t s = 0; s < kStageNames.size(); ++s)
+      putD(std::string("/timings/") + kStageNames[s] + "_s", [&](const StepRecord& r) { return r.stage_time_s[s]; });
+    pending_steps_.clear();
+  }
+  const std::size_t m = pending_events_.size();
+  if (m > 0) {
+    std::vector<double> t(m), load(m);
+    std::vector<std::int64_t> parent(m), level(m), mode(m), offsets(m), children;
+    for (std::size_t e = 0; e < m; ++e) {
+      const FractureEvent& ev = pending_events_[e];
+      t[e] = ev.time_s;
+      load[e] = ev.load_N;
+      parent[e] = static_cast<std::int64_t>(ev.parent_id);
+      level[e] = ev.level_ice;
+      mode[e] = static_cast<std::int64_t>(ev.mode);
+      for (FloeId c : ev.children_ids) children.push_back(static_cast<std::int64_t>(c));
+      event_children_total_ += ev.children_ids.size();
+      offsets[e] = static_cast<std::int64_t>(event_children_total_);
+    }
+    h.appendRows("/events/fracture/time_s", t.data(), m);
+    h.appendRows("/events/fracture/parent_id", parent.data(), m);
+    h.appendRows("/events/fracture/level_ice", level.data(), m);
+    h.appendRows("/events/fracture/mode", mode.data(), m);
+    h.appendRows("/events/fracture/load_N", load.data(), m);
+    h.appendRows("/events/fracture/children_ids", children.data(), children.size());
+    h.appendRows("/events/fracture/children_offset", offsets.data(), m);
+    pending_events_.clear();
+  }
+}
+
+void ResultWriter::writeSnapshot(const World& world) {
+  if (!h5_) return;
+  if (!vessel_written_) writeVesselGeometry(captureVesselGeometry(world));
+  writeSnapshot(captureSnapshot(world));
+}
+
+void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
+  if (!h5_ || closed_) return;
+  Hdf5File& h = *h5_;
+  const std::string g = snapshotGroup(s.step);
+  if (h.exists(g)) return;   // the same step twice (e.g. a final snapshot on a snapshot step)
+  const std::size_t n = s.size();
+  const int z = kSnapshotDeflate;
+  h.createGroup(g);
+  h.setAttribute(g, "time_s", s.time_s);
+  h.setAttribute(g, "step", std::int64_t{s.step});
+  h.setAttribute(g, "floes", static_cast<std::int64_t>(n));
+  h.writeDataset(g + "/id", s.id, 1, z);
+  h.writeDataset(g + "/parent_id", s.parent_id, 1, z);
+  h.writeDataset(g + "/generation", s.generation, 1, z);
+  h.writeDataset(g + "/position_m", s.position_m, 3, z);
+  h.writeDataset(g + "/orientation", s.orientation, 4, z);
+  h.writeDataset(g + "/velocity_mps", s.velocity_mps, 3, z);
+  h.writeDataset(g + "/angular_velocity_radps", s.angular_velocity_radps, 3, z);
+  h.writeDataset(g + "/thickness_m", s.thickness_m, 1, z);
+  h.writeDataset(g + "/speed_mps", s.speed_mps, 1, z);
+  h.writeDataset(g + "/vertices_m", s.vertices_m, 2, z);
+  h.writeDataset(g + "/vertex_offset", s.vertex_offset, 1, z);
+  // XDMF Mixed connectivity: per polygon its type id 3, vertex count, then the vertex indices.
+  const std::uint64_t n_vertices = s.vertex_offset.empty() ? 0 : s.vertex_offset.back();
+  std::vector<std::int64_t> topo(2 * n + n_vertices);
+  parallelFor("icetank::io::xdmf_topology", static_cast<Index>(n), [&](Index i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    std::size_t w = 2 * u + s.vertex_offset[u];
+    topo[w++] = 3;
+    topo[w++] = static_cast<std::int64_t>(s.vertex_offset[u + 1] - s.vertex_offset[u]);
+    for (std::uint64_t k = s.vertex_offset[u]; k < s.vertex_offset[u + 1]; ++k) topo[w++] = static_cast<std::int64_t>(k);
+  });
+  h.writeDataset(g + "/xdmf_topology", topo, 1, z);
+  if (s.has_vessel) {
+    const double p[3] = {s.vessel_position_m.x(), s.vessel_position_m.y(), s.vessel_position_m.z()};
+    const double q[4] = {s.vessel_orientation.x(), s.vessel_orientation.y(), s.vessel_orientation.z(),
+                         s.vessel_orientation.w()};
+    const double v[3] = {s.vessel_velocity_mps.x(), s.vessel_velocity_mps.y(), s.vessel_velocity_mps.z()};
+    h.writeDataset(g + "/vessel_position_m", p, 3, 1, 0);
+    h.writeDataset(g + "/vessel_orientation", q, 4, 1, 0);
+    h.writeDataset(g + "/vessel_velocity_mps", v, 3, 1, 0);
+  }
+  if (s.level_ice_offset.size() > 1) {
+    h.writeDataset(g + "/level_ice_vertices_m", s.level_ice_vertices_m, 2, z);
+    h.writeDataset(g + "/level_ice_offset", s.level_ice_offset, 1, z);
+  }
+  appendPending();   // the time series up to this step, so the snapshot never runs ahead of them
+  h.flush();
+  if (xdmf_) xdmf_->add({g, s.time_s, n, n_vertices, topo.size()});
+}
+
+void ResultWriter::writeVesselGeometry(const VesselGeometry& v) {
+  if (!h5_ || vessel_written_ || closed_) return;
+  vessel_written_ = true;
+  if (!v.present) return;
+  Hdf5File& h = *h5_;
+  h.createGroup("/vessel");
+  h.setAttribute("/vessel", "name", v.name);
+  h.setAttribute("/vessel", "frame", std::string("body frame: origin at the centre of mass, principal axes"));
+  h.writeDataset("/vessel/piece_vertices_m", v.piece_vertices_m, 3);
+  h.writeDataset("/vessel/piece_vertex_offset", v.piece_vertex_offset);
+  h.writeDataset("/vessel/face_vertices", v.face_vertices);
+  h.writeDataset("/vessel/face_offset", v.face_offset);
+  h.writeDataset("/vessel/piece_face_offset", v.piece_face_offset);
+  h.writeDataset("/vessel/footprint_m", v.footprint_m, 2);
+  h.writeDataset("/vessel/footprint_offset", v.footprint_offset);
+  h.writeDataset("/vessel/fluid_vertices_m", v.fluid_vertices_m, 3);
+  h.writeDataset("/vessel/fluid_triangles", v.fluid_triangles, 3);
+}
+
+void ResultWriter::writeFractureEvents(const std::vector<FractureEvent>& events) {
+  if (!h5_ || closed_) return;
+  pending_events_.insert(pending_events_.end(), events.begin(), events.end());
+}
+
+void ResultWriter::writeSummary(const RunSummary& r) {
+  if (!h5_ || closed_) return;
+  Hdf5File& h = *h5_;
+  h.createGroup("/summary");
+  h.setAttribute("/summary", "status", r.status);
+  h.setAttribute("/summary", "steps", r.steps);
+  h.setAttribute("/summary", "simulated_time_s", r.simulated_time_s);
+  h.setAttribute("/summary", "wall_time_s", r.wall_time_s);
+  h.setAttribute("/summary", "realtime_ratio", r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0);
+  h.setAttribute("/summary", "final_floes", r.final_floes);
+  h.setAttribute("/summary", "total_fractures", r.total_fractures);
+  h.setAttribute("/summary", "end_time", utcNow());
+  flush();
+}
+
+void ResultWriter::flush() {
+  if (closed_) return;
+  if (csv_) csv_->flush();
+  if (!h5_) return;
+  appendPending();
+  h5_->flush();
+}
+
+void ResultWriter::close() {
+  if (closed_) return;
+  flush();
+  closed_ = true;
+  if (csv_) csv_->close();
+  if (xdmf_) xdmf_->write();
+  if (h5_) h5_->close();
+}
+
+}  // namespace icetank

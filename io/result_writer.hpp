@@ -1,0 +1,129 @@
+#pragma once
+// The facade the simulation calls to record a run (issue 2 "Output"; layout in docs/output.md):
+//   - the per-step CSV of Metrikin Sec. 6.1 (io/csv_writer),
+//   - one HDF5 result: extendible, chunked, deflate-compressed time series with `units` attributes,
+//     counters and stage timings per step, floe snapshots every N steps, the vessel's static geometry,
+//     fracture events, the scenario text and build information as root attributes,
+//   - an XDMF file beside it so ParaView opens the snapshots as polygons (io/xdmf_writer).
+//
+// Crash safety: steps and events are buffered in memory and written, then H5Fflush'ed, every
+// kFlushEverySteps steps and after every snapshot; between those points HDF5 is not touched, so a run that
+// dies (exception, Ctrl-C, NaN diagnostic, kill) leaves a file that opens and holds every flushed step.
+// close() is idempotent and called from the destructor.
+#include "io/csv_writer.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/scenario.hpp"
+#include "io/step_record.hpp"
+#include "kernels/world/world.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace icetank {
+
+// One floe field snapshot as stored under /snapshots/NNNNNN (flat arrays, world frame, n floes).
+struct FloeSnapshot {
+  double time_s = 0;
+  std::int64_t step = 0;
+  std::vector<std::uint64_t> id, parent_id;      // n each (parent kNoParent for original floes)
+  std::vector<std::int32_t> generation;          // n
+  std::vector<double> position_m;                // 3n, centre of mass
+  std::vector<double> orientation;               // 4n, body -> world quaternion (x, y, z, w)
+  std::vector<double> velocity_mps;              // 3n
+  std::vector<double> angular_velocity_radps;    // 3n
+  std::vector<double> thickness_m;               // n
+  std::vector<double> speed_mps;                 // n, |velocity| (a cell field for ParaView)
+  std::vector<double> vertices_m;                // 2V, top-view outlines in world xy, CCW, floe after floe
+  std::vector<std::uint64_t> vertex_offset{0};   // n+1 into vertices_m (in vertices, not doubles)
+  bool has_vessel = false;
+  Eigen::Vector3d vessel_position_m = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond vessel_orientation = Eigen::Quaterniond::Identity();   // body -> world
+  Eigen::Vector3d vessel_velocity_mps = Eigen::Vector3d::Zero();
+  std::vector<double> level_ice_vertices_m;      // 2L, level ice sheet outlines, world xy
+  std::vector<std::uint64_t> level_ice_offset{0};   // sheets+1 into level_ice_vertices_m
+
+  std::size_t size() const { return id.size(); }   // floes
+};
+
+// Copies the floe field of `world` into a snapshot (outlines transformed to world xy in parallel).
+FloeSnapshot captureSnapshot(const World& world);
+
+// The vessel's static geometry in its body frame, stored once under /vessel so a viewer can draw it.
+struct VesselGeometry {
+  bool present = false;
+  std::string name;
+  std::vector<double> piece_vertices_m;               // 3V, collision pieces' vertices
+  std::vector<std::uint64_t> piece_vertex_offset{0};  // pieces+1 into piece_vertices_m (vertices)
+  std::vector<std::uint32_t> face_vertices;           // vertex loops, indices local to their piece
+  std::vector<std::uint64_t> face_offset{0};          // faces+1 into face_vertices
+  std::vector<std::uint64_t> piece_face_offset{0};    // pieces+1 into the faces
+  std::vector<double> footprint_m;                    // 2K, per piece: CCW convex hull of its xy projection
+  std::vector<std::uint64_t> footprint_offset{0};     // pieces+1 into footprint_m (vertices)
+  std::vector<double> fluid_vertices_m;               // 3M, fluid mesh
+  std::vector<std::uint32_t> fluid_triangles;         // 3T
+};
+
+// Builds the static vessel geometry of `world` (empty when it has no vessel).
+VesselGeometry captureVesselGeometry(const World& world);
+
+// What the run ends with, for /summary.
+struct RunSummary {
+  std::string status = "completed";    // or "aborted: <reason>"
+  std::int64_t steps = 0;
+  double simulated_time_s = 0;
+  double wall_time_s = 0;
+  std::int64_t final_floes = 0;
+  std::int64_t total_fractures = 0;
+};
+
+class XdmfWriter;
+
+class ResultWriter {
+ public:
+  static constexpr int kFlushEverySteps = 256;   // K: steps between flushes of the time series
+
+  // Creates out_dir, the CSV (unless OutputSettings::csv_file is empty) and the HDF5 result (unless
+  // hdf5_file is empty) with the root attributes; `threads` is recorded as the run's thread count.
+  ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads);
+  ~ResultWriter();   // close(), never throws
+  ResultWriter(const ResultWriter&) = delete;
+  ResultWriter& operator=(const ResultWriter&) = delete;
+
+  void writeStep(const StepRecord& record);               // one CSV row, one buffered HDF5 row
+  bool snapshotDue(std::int64_t step) const;              // step % snapshot_interval_steps == 0
+  void writeSnapshot(const World& world);                 // /snapshots/NNNNNN, then flush
+  void writeSnapshot(const FloeSnapshot& snapshot);
+  void writeVesselGeometry(const VesselGeometry& geometry);   // /vessel, once (the first snapshot does it)
+  void writeFractureEvents(const std::vector<FractureEvent>& events);   // buffered, appended at flush
+  void writeSummary(const RunSummary& summary);           // /summary attributes, then flush
+  void flush();                                           // buffered rows to HDF5, H5Fflush, CSV fflush
+  void close();                                           // flush, final XDMF, close files; idempotent
+
+  std::string csvPath() const { return csv_path_; }      // "" when there is no CSV
+  std::string hdf5Path() const { return hdf5_path_; }    // "" when there is no HDF5
+  std::string xdmfPath() const { return xdmf_path_; }
+  std::int64_t stepsWritten() const { return steps_written_; }
+
+ private:
+  void createTimeSeries();
+  void appendPending();
+
+  Scenario scenario_;   // copy: the output settings and the source path outlive the caller's object
+  std::string csv_path_, hdf5_path_, xdmf_path_;
+  std::unique_ptr<CsvWriter> csv_;
+  std::unique_ptr<Hdf5File> h5_;
+  std::unique_ptr<XdmfWriter> xdmf_;
+  std::vector<StepRecord> pending_steps_;
+  std::vector<FractureEvent> pending_events_;
+  std::uint64_t event_children_total_ = 0;
+  std::int64_t steps_written_ = 0;
+  bool vessel_written_ = false;
+  bool closed_ = false;
+};
+
+}  // namespace icetank

@@ -1,0 +1,39 @@
+#pragma once
+// XDMF (eXtensible Data Model and Format, version 3) description of the floe snapshots of a result file,
+// written beside the HDF5 file so that ParaView opens the snapshots as polygons: one temporal collection,
+// one grid per snapshot, Mixed topology (polygon cells of any vertex count), XY geometry from the snapshot's
+// world-frame outline vertices, and the cell fields id, generation and speed. The XDMF holds no data, only
+// references "result.h5:/snapshots/000010/vertices_m"; it is rewritten after every snapshot (atomically,
+// through a temporary file and a rename), so it matches the HDF5 file of a run that stops early.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace icetank {
+
+// One snapshot as the XDMF file references it.
+struct XdmfSnapshotEntry {
+  std::string group;                  // HDF5 group, e.g. "/snapshots/000010"
+  double time_s = 0;
+  std::uint64_t floes = 0;            // cells
+  std::uint64_t vertices = 0;         // rows of vertices_m
+  std::uint64_t topology_length = 0;  // entries of xdmf_topology: per floe 3 (polygon), count, indices
+};
+
+// The XML text for `entries`, referencing datasets of `h5_file_name` (relative to the XDMF file).
+std::string xdmfText(const std::string& h5_file_name, const std::vector<XdmfSnapshotEntry>& entries);
+
+class XdmfWriter {
+ public:
+  // path: the .xmf file; h5_file_name: the HDF5 file name as the XDMF refers to it (same folder).
+  XdmfWriter(std::string path, std::string h5_file_name);
+  void add(const XdmfSnapshotEntry& entry);   // records a snapshot and rewrites the file
+  void write() const;                          // writes the whole file (tmp + rename)
+  const std::vector<XdmfSnapshotEntry>& entries() const { return entries_; }
+
+ private:
+  std::string path_, h5_file_name_;
+  std::vector<XdmfSnapshotEntry> entries_;
+};
+
+}  // namespace icetank

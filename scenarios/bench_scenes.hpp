@@ -1,0 +1,40 @@
+#pragma once
+// Benchmark scenes for perf/ and the tests (collision and solver drivers): a dense, non-overlapping field of
+// convex polygonal floes at equilibrium inside tank walls, and a box vessel pushing into it. Deliberately
+// simple and fast to build for 10^6 floes; the ice-field generators of scenarios/icefield are the real thing.
+#include "kernels/world/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace icetank {
+
+// Convex floes with 5-10 vertices, sizes d uniform in [floe_min_m, floe_max_m], shelf-packed in rows and
+// spread on a jittered grid to the requested area concentration (the packing reaches about 0.8; a higher
+// request gives the packing's own concentration). No two floes overlap. Centre height h (0.5 - rho_i/rho_w),
+// the equilibrium of a free-floating prism. Deterministic in `seed` (CounterRng, stream IceField).
+std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentration, double floe_min_m,
+                                         double floe_max_m, double thickness_m, std::uint64_t seed);
+
+// World with the floes of makeBenchmarkFloes, default environment and four static tank walls around them
+// (a berth of kVesselBerth_m on the -x side for the vessel of addBoxVessel).
+World makeBenchmarkField(std::int64_t n_floes, double concentration, double floe_min_m, double floe_max_m,
+                         double thickness_m, std::uint64_t seed);
+
+inline constexpr double kVesselBerth_m = 130.0;   // free water between the west wall and the field
+
+// Adds four static box walls (role Wall) enclosing [min, max] in xy, from z = -depth_m to +2 m [m].
+void addTankWalls(World& world, const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m, double depth_m);
+
+// Adds a kinematic box vessel (length x beam x height, centre at the water plane) moving along +x at
+// speed_mps, centred on the field in y with its bow bow_overlap_m into the field's west edge. Sets
+// World::vessel and returns the body index.
+std::size_t addBoxVessel(World& world, double speed_mps = 1.0, double bow_overlap_m = 1.0,
+                         const Eigen::Vector3d& size_m = Eigen::Vector3d(100, 20, 10));
+
+// Waterplane area of the floes over the area of their bounding rectangle (the field's concentration).
+double floeConcentration(const World& world);
+
+}  // namespace icetank

@@ -1,0 +1,243 @@
+#include "solver/contact_solver.hpp"
+
+#include "kernels/parallel.hpp"
+#include "solver/detail/manifold_kernels.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace icetank {
+
+using namespace solver_detail;
+
+SolverSettings solverSettingsFrom(const SimulationSettings& simulation) {
+  SolverSettings s;
+  s.iterations = simulation.solver_iterations;
+  s.tolerance_Ns = simulation.solver_tolerance;
+  s.friction = simulation.friction;
+  s.vessel_constraints = simulation.vessel_constraints;
+  s.split_impulse_beta0 = simulation.split_impulse_beta0;
+  return s;
+}
+
+namespace {
+
+// Stable key of a body for the persistent colouring: floe id, or the top bit plus the rigid index.
+std::uint64_t bodyKey(const World& world, BodyHandle h) {
+  return isRigid(h) ? (std::uint64_t(1) << 63) | handleIndex(h) : world.floes.id(static_cast<std::int64_t>(h));
+}
+
+double maxOf(double a, double b) { return a > b ? a : b; }
+
+}  // namespace
+
+template <class Kernel>
+void ContactSolver::sweep(const Kernel& kernel) const {
+  for (int c = 0; c < colouring_.colours; ++c) {
+    const std::int64_t* order = colouring_.order.data() + colouring_.colour_offset[static_cast<std::size_t>(c)];
+    parallelFor("icetank::solver::colour", colouring_.colourSize(c), [&](Index k) { kernel(order[k]); });
+  }
+  for (std::int64_t m : colouring_.sequential) kernel(m);
+}
+
+void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::vector<PrismaticJoint>& joints,
+                            const SolverSettings& settings, double dt_s) {
+  bodies_.gather(world);
+  buildManifolds(contacts, rows_);
+  const std::int64_t nm = rows_.manifolds;
+  vessel_index_ = world.vessel >= 0 ? bodies_.indexOf(rigidHandle(static_cast<std::size_t>(world.vessel))) : -1;
+  const bool split = settings.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting &&
+                     vessel_index_ >= 0 && bodies_.dynamic(vessel_index_);
+
+  // Colouring input, and the vessel copies of mass splitting (one per vessel manifold, then one per joint).
+  ColouringInput& in = colouring_input_;
+  in.body_a.resize(static_cast<std::size_t>(nm));
+  in.body_b.resize(static_cast<std::size_t>(nm));
+  in.key_a.resize(static_cast<std::size_t>(nm));
+  in.key_b.resize(static_cast<std::size_t>(nm));
+  in.mode.resize(static_cast<std::size_t>(nm));
+  std::int64_t copies = 0;
+  for (std::int64_t m = 0; m < nm; ++m) {
+    const auto mi = static_cast<std::size_t>(m);
+    const std::int64_t first = rows_.manifold_offset(m);
+    const BodyHandle ha = contacts.body_a(first), hb = contacts.body_b(first);
+    const std::int64_t a = bodies_.indexOf(ha), b = bodies_.indexOf(hb);
+    in.body_a[mi] = a;
+    in.body_b[mi] = b;
+    in.key_a[mi] = bodyKey(world, ha);
+    in.key_b[mi] = bodyKey(world, hb);
+    const bool touches_vessel = a == vessel_index_ || b == vessel_index_;
+    if (!bodies_.dynamic(a) && !bodies_.dynamic(b))
+      in.mode[mi] = ManifoldMode::Skip;
+    else if (touches_vessel && !split)
+      in.mode[mi] = ManifoldMode::Sequential;
+    else
+      in.mode[mi] = ManifoldMode::Colour;
+    if (touches_vessel && split && in.mode[mi] != ManifoldMode::Skip) ++copies;
+  }
+  std::int64_t joint_copies = 0;
+  for (const PrismaticJoint& j : joints)
+    if (split && (bodies_.indexOf(j.body_a) == vessel_index_ || bodies_.indexOf(j.body_b) == vessel_index_))
+      ++joint_copies;
+  if (copies + joint_copies > 0) bodies_.makeCopies(vessel_index_, copies + joint_copies);
+  in.body_counts.resize(static_cast<std::size_t>(bodies_.size()));
+  for (std::int64_t i = 0; i < bodies_.size(); ++i)
+    in.body_counts[static_cast<std::size_t>(i)] = bodies_.dynamic(i) && !(split && i == vessel_index_);
+  graph_.colour(in, settings.persistent_colours, colouring_);
+
+  // Solver bodies of each manifold, vessel remapped to its copy.
+  std::int64_t next_copy = 0;
+  for (std::int64_t m = 0; m < nm; ++m) {
+    const auto mi = static_cast<std::size_t>(m);
+    std::int64_t a = in.body_a[mi], b = in.body_b[mi];
+    if (split && in.mode[mi] != ManifoldMode::Skip && (a == vessel_index_ || b == vessel_index_)) {
+      const std::int64_t c = bodies_.copyIndex(next_copy++);
+      if (a == vessel_index_) a = c; else b = c;
+    }
+    rows_.body_a(m) = a;
+    rows_.body_b(m) = b;
+    rows_.change_Ns(m) = 0;
+  }
+  RowSettings rs;
+  rs.dt_s = dt_s;
+  rs.restitution_threshold_mps = settings.restitution_threshold_mps;
+  prepareRows(world, bodies_, contacts, rows_, rs);
+
+  joint_rows_.clear();
+  for (const PrismaticJoint& j : joints) {
+    std::int64_t a = bodies_.indexOf(j.body_a), b = bodies_.indexOf(j.body_b);
+    if (split && (a == vessel_index_ || b == vessel_index_)) {
+      const std::int64_t c = bodies_.copyIndex(next_copy++);
+      if (a == vessel_index_) a = c; else b = c;
+    }
+    joint_rows_.push_back(prepareJointRows(world, j, bodies_, a, b));
+  }
+}
+
+SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contacts,
+                                           std::vector<PrismaticJoint>& joints, const SolverSettings& settings,
+                                           double dt_s) {
+  prepare(world, contacts, joints, settings, dt_s);
+  prepared_for_ = &contacts;
+  prepared_count_ = contacts.size();
+
+  SolverStats stats;
+  stats.colours = colouring_.colours;
+  stats.overflow_manifolds = colouring_.overflow;
+  stats.reused_colours = colouring_.reused;
+  stats.vessel_copies = bodies_.copies;
+  stats.manifolds = static_cast<std::int64_t>(colouring_.order.size() + colouring_.sequential.size());
+  stats.sequential_manifolds = static_cast<std::int64_t>(colouring_.sequential.size());
+  for (std::int64_t m : colouring_.sequential)
+    stats.sequential_rows += 3 * (rows_.manifold_offset(m + 1) - rows_.manifold_offset(m));
+  stats.sequential_rows += 5 * static_cast<std::int64_t>(joints.size());
+
+  const SweepViews views(rows_, contacts, bodies_, bodies_.v_mps, bodies_.w_radps);
+  const bool pyramid = settings.friction == SimulationSettings::Friction::Pyramid;
+  const bool has_copies = bodies_.copies > 0;
+  std::vector<Vector5> joint_impulse(joints.size());
+
+  // Warm start: contacts (their impulses are in `contacts`) and joints.
+  const WarmStartKernel warm{views, settings.warm_start_factor};
+  sweep(warm);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    joint_impulse[j] = settings.warm_start_factor * joints[j].impulse;
+    applyJointImpulse(joint_rows_[j], bodies_, bodies_.v_mps, bodies_.w_radps, joint_impulse[j]);
+  }
+  if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
+
+  const VelocityKernel iterate{views, pyramid};
+  const auto change = rows_.change_Ns;
+  for (int it = 0; it < settings.iterations; ++it) {
+    sweep(iterate);
+    double joint_change = 0;
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      joint_change = maxOf(joint_change,
+                           solveJointRows(joint_rows_[j], bodies_, bodies_.v_mps, bodies_.w_radps, joint_impulse[j]));
+    if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
+    stats.iterations = it + 1;
+    if (settings.tolerance_Ns > 0 || it + 1 == settings.iterations) {
+      // Largest impulse change of this iteration; max is exact in any order, the blocks keep it ordered anyway.
+      stats.last_change_Ns = maxOf(joint_change, parallelReduceOrdered<double>(
+          "icetank::solver::change", rows_.manifolds, 0.0,
+          [=](Index b, Index e) {
+            double r = 0;
+            for (Index m = b; m < e; ++m) r = maxOf(r, change(m));
+            return r;
+          },
+          maxOf));
+      if (settings.tolerance_Ns > 0 && stats.last_change_Ns < settings.tolerance_Ns) break;
+    }
+  }
+
+  if (settings.compute_residual) {
+    const ResidualKernel residual{views, pyramid};
+    stats.residual_mps = parallelReduceOrdered<double>(
+        "icetank::solver::residual", rows_.manifolds, 0.0,
+        [=](Index b, Index e) {
+          double r = 0;
+          for (Index m = b; m < e; ++m) r = maxOf(r, residual(m));
+          return r;
+        },
+        maxOf);
+    for (const JointRows& jr : joint_rows_)
+      stats.residual_mps = maxOf(stats.residual_mps, jointResidual(jr, bodies_.v_mps, bodies_.w_radps));
+  }
+  const auto pn = contacts.impulse_normal_Ns, lim = contacts.impulse_limit_Ns;
+  stats.limited_contacts = parallelReduceOrdered<std::int64_t>(
+      "icetank::solver::limited", contacts.size(), 0,
+      [=](Index b, Index e) {
+        std::int64_t k = 0;
+        for (Index i = b; i < e; ++i) k += std::isfinite(lim(i)) && pn(i) >= lim(i) * (1 - 1e-12) && pn(i) > 0;
+        return k;
+      },
+      [](std::int64_t a, std::int64_t b) { return a + b; });
+
+  bodies_.scatterVelocities(world);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    PrismaticJoint& joint = joints[j];
+    const JointRows& jr = joint_rows_[j];
+    joint.impulse = joint_impulse[j];
+    const Eigen::Matrix<double, 6, 1> on_b = jr.jb.transpose() * joint_impulse[j];   // J_b^T p on the vessel
+    joint.reaction_force_N = on_b.head<3>() / dt_s;
+    joint.reaction_torque_Nm = on_b.tail<3>() / dt_s;
+    const RigidBody& b = world.bodies[handleIndex(joint.body_b)];
+    joint.joint_point_m = b.position_m + jr.rb_m;
+  }
+  return stats;
+}
+
+void vesselContactLoad(const World& world, const ContactBuffers& contacts, double dt_s, Eigen::Vector3d& force_N,
+                       Eigen::Vector3d& torque_Nm) {
+  force_N.setZero();
+  torque_Nm.setZero();
+  if (world.vessel < 0) return;
+  const BodyHandle vh = rigidHandle(static_cast<std::size_t>(world.vessel));
+  const Eigen::Vector3d com = world.bodies[static_cast<std::size_t>(world.vessel)].position_m;
+  using Load = Eigen::Matrix<double, 6, 1>;
+  const auto ba = contacts.body_a, bb = contacts.body_b;
+  const auto pa = contacts.point_a_m, pb = contacts.point_b_m;
+  const auto n = contacts.normal, t1 = contacts.tangent1, t2 = contacts.tangent2;
+  const auto pn = contacts.impulse_normal_Ns, p1 = contacts.impulse_tangent1_Ns, p2 = contacts.impulse_tangent2_Ns;
+  const Load sum = parallelReduceOrdered<Load>(
+      "icetank::solver::vessel_load", contacts.size(), Load::Zero(),
+      [=](Index b, Index e) {
+        Load s = Load::Zero();
+        for (Index i = b; i < e; ++i) {
+          if (ba(i) != vh && bb(i) != vh) continue;
+          // The impulse acts +P on b and -P on a (normal from a to b).
+          const Eigen::Vector3d p = pn(i) * load3(n, i) + p1(i) * load3(t1, i) + p2(i) * load3(t2, i);
+          const bool on_b = bb(i) == vh;
+          const Eigen::Vector3d f = on_b ? p : Eigen::Vector3d(-p);
+          const Eigen::Vector3d r = (on_b ? load3(pb, i) : load3(pa, i)) - com;
+          s.head<3>() += f;
+          s.tail<3>() += r.cross(f);
+        }
+        return s;
+      },
+      [](const Load& x, const Load& y) { return Load(x + y); });
+  force_N = sum.head<3>() / dt_s;
+  torque_Nm = sum.tail<3>() / dt_s;
+}
+
+}  // namespace icetank

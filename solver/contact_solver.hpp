@@ -1,0 +1,116 @@
+#pragma once
+// The multibody solve of one step (Metrikin Sec. 5.4, Fig. 19, and the split-impulse position correction of
+// Sec. 5.6): contacts with non-penetration (0 <= p_n <= p_lim), restitution and Coulomb friction, plus the
+// carriage's prismatic joint, solved by projected Gauss-Seidel with warm starting.
+//
+// Parallel schedule of one iteration (shared/DESIGN.md, "Parallelism"):
+//   colour 0 | colour 1 | ... | colour C-1       each colour: parallelFor over its manifolds
+//   sequential part: vessel and overflow manifolds in contact order, then the joints
+//   (mass splitting: vessel copies averaged)
+// Manifolds of one colour share no dynamic body, so every colour's result is the same at any thread count;
+// the colours and the sequential part run in a fixed order, so the whole solve is bit-identical.
+//
+// The vessel touches hundreds of floes; colouring it would need hundreds of colours. Two options
+// (SimulationSettings::VesselConstraints, measured in docs/solver.md):
+//   Sequential     its manifolds go to the sequential part (exact Gauss-Seidel for the vessel);
+//   MassSplitting  each vessel manifold gets its own copy of the vessel with 1/k of its mass, the copies are
+//                  coloured like floes and averaged after every iteration (Tonge, Benevolenski & Voroshilov
+//                  2012), which keeps the vessel's rows parallel but converges like Jacobi for the vessel.
+//
+// Friction: the impulse that would stop the slip is kept when it lies inside the static cone mu_s p_n, else
+// the contact slides and the impulse is projected onto the kinetic cone mu_k p_n (the disk for Isotropic,
+// each tangent on its own for the paper's Pyramid). Stick and slip are thus decided per contact and
+// iteration from the cone itself, with no state carried between steps (see docs/solver.md).
+#include "collision/contacts.hpp"
+#include "io/scenario.hpp"
+#include "solver/detail/contact_rows.hpp"
+#include "solver/detail/joint_rows.hpp"
+#include "solver/detail/solver_bodies.hpp"
+#include "solver/graph_colouring.hpp"
+#include "solver/prismatic_joint.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace icetank {
+
+struct SolverSettings {
+  int iterations = 10;                 // PGS iterations (paper: 10)
+  double tolerance_Ns = 0;             // stop when an iteration changes no impulse by more [N s]; 0: off
+  double warm_start_factor = 1.0;      // scale of the previous step's impulses (0: cold start)
+  SimulationSettings::Friction friction = SimulationSettings::Friction::Isotropic;
+  SimulationSettings::VesselConstraints vessel_constraints = SimulationSettings::VesselConstraints::Sequential;
+  double split_impulse_beta0 = 0.8;    // beta_0 of Sec. 5.6
+  int split_iterations = -1;           // split-impulse iterations; -1: `iterations`
+  double restitution_threshold_mps = 0.05;   // slower approaches do not bounce
+  bool persistent_colours = true;      // try each pair's colour of the previous step first
+  bool compute_residual = true;        // evaluate SolverStats::residual_mps (one extra pass)
+};
+
+// Solver settings of a scenario's <simulation> section.
+SolverSettings solverSettingsFrom(const SimulationSettings& simulation);
+
+struct SolverStats {
+  int iterations = 0;                  // iterations done (fewer than asked when the tolerance stopped it)
+  double residual_mps = 0;             // largest complementarity violation after the solve [m/s]
+  double last_change_Ns = 0;           // largest impulse change of the last iteration [N s]
+  int colours = 0;                     // colours in use
+  std::int64_t manifolds = 0;          // manifolds with at least one dynamic body
+  std::int64_t sequential_manifolds = 0;   // vessel and overflow manifolds solved in order
+  std::int64_t sequential_rows = 0;    // rows in the sequential part (3 per contact, 5 per joint)
+  std::int64_t overflow_manifolds = 0; // manifolds that found no free colour
+  std::int64_t reused_colours = 0;     // manifolds that kept their previous colour
+  std::int64_t limited_contacts = 0;   // contacts whose normal impulse ended at its limit (crushing)
+  std::int64_t vessel_copies = 0;      // mass-splitting copies of the vessel
+};
+
+class ContactSolver {
+ public:
+  // Solves contact and joint impulses and applies them to the velocities of the world's dynamic bodies
+  // (velocities already include dt * f / m of this step). Impulses are read from `contacts` as the warm
+  // start and written back; joint reactions are stored in each joint.
+  SolverStats solveVelocities(World& world, ContactBuffers& contacts, std::vector<PrismaticJoint>& joints,
+                              const SolverSettings& settings, double dt_s);
+  // Split-impulse position correction after the position update (Sec. 5.6): moves positions with pseudo
+  // velocities only; real velocities (and so the kinetic energy) are untouched.
+  void correctPositions(World& world, const ContactBuffers& contacts, const SolverSettings& settings,
+                        double dt_s);
+  // The same with the joints: their rows keep the vessel's locked DOF still during the correction, and their
+  // position projection runs at the end.
+  void correctPositions(World& world, const ContactBuffers& contacts, const std::vector<PrismaticJoint>& joints,
+                        const SolverSettings& settings, double dt_s);
+
+  // The colouring of the last solve (tests, statistics).
+  const Colouring& colouring() const { return colouring_; }
+  const ColouringInput& colouringInput() const { return colouring_input_; }
+
+ private:
+  // Gathers the bodies, builds manifolds, colours them and fills the contact and joint rows. Writes only the
+  // tangent columns of `contacts` (where they were not a unit basis).
+  void prepare(World& world, ContactBuffers& contacts, const std::vector<PrismaticJoint>& joints,
+               const SolverSettings& settings, double dt_s);
+  template <class Kernel>
+  void sweep(const Kernel& kernel) const;
+
+  solver_detail::SolverBodies bodies_;
+  solver_detail::ContactRows rows_;
+  std::vector<solver_detail::JointRows> joint_rows_;
+  Vec3Buffer pseudo_v_{"solver.pseudo_v_mps", 0};
+  Vec3Buffer pseudo_w_{"solver.pseudo_w_radps", 0};
+  GraphColouring graph_;
+  ColouringInput colouring_input_;
+  Colouring colouring_;
+  std::int64_t vessel_index_ = -1;      // solver index of the vessel, -1 without one
+  // Set by solveVelocities, consumed by correctPositions: the rows belong to these contacts.
+  const ContactBuffers* prepared_for_ = nullptr;
+  std::int64_t prepared_count_ = -1;
+};
+
+// Sec. 6.1 contact load channel: f_c = (p_n n + f1 t1 + f2 t2) / dt summed over the vessel's contacts, and
+// its torque about the vessel's centre of mass; the load ON the vessel [N], [N m]. Zero without a vessel.
+void vesselContactLoad(const World& world, const ContactBuffers& contacts, double dt_s, Eigen::Vector3d& force_N,
+                       Eigen::Vector3d& torque_Nm);
+
+}  // namespace icetank

@@ -1,0 +1,194 @@
+#pragma once
+// The per-manifold work of the projected Gauss-Seidel sweep (Metrikin Sec. 5.4; Catto 2005 Sec. 7.2):
+// warm start, one velocity iteration (normal rows, then friction with the final normal impulse of the
+// iteration, as Bullet's sequential impulse solver orders them), the split-impulse iteration (Sec. 5.6) and
+// the complementarity residual. Plain functors over views: a colour's manifolds touch disjoint dynamic
+// bodies, so parallelFor over them writes each body from one manifold only.
+#include "solver/detail/contact_rows.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace icetank::solver_detail {
+
+// Views one sweep over manifolds needs (copied by value into the kernels).
+struct SweepViews {
+  Buffer<std::int64_t> off, ba, bb;
+  Buffer<double> change;
+  Vec3Buffer ra, rb, n, t1, t2;
+  Buffer<double> nmass;
+  Buffer<double> tmass;
+  Kokkos::View<double* [2]> amass;
+  Buffer<double> mus, muk, target, limit;
+  Buffer<double> pn, pt1, pt2;     // accumulated impulses (ContactBuffers columns)
+  Vec3Buffer v, w;                 // velocities being solved (real or pseudo)
+  Buffer<double> im;
+  SymBuffer ii;
+  Buffer<std::uint8_t> dyn;
+
+  SweepViews(const ContactRows& r, const ContactBuffers& c, const SolverBodies& b, const Vec3Buffer& vel,
+             const Vec3Buffer& ang)
+      : off(r.manifold_offset), ba(r.body_a), bb(r.body_b), change(r.change_Ns), ra(r.ra_m), rb(r.rb_m),
+        n(c.normal), t1(c.tangent1), t2(c.tangent2), nmass(r.normal_mass_kg), tmass(r.tangent_mass_kg),
+        amass(r.axis_mass_kg), mus(r.mu_static), muk(r.mu_kinetic), target(r.target_vn_mps),
+        limit(c.impulse_limit_Ns), pn(c.impulse_normal_Ns), pt1(c.impulse_tangent1_Ns),
+        pt2(c.impulse_tangent2_Ns), v(vel), w(ang), im(b.inv_mass_perkg), ii(b.inv_inertia_perkgm2),
+        dyn(b.dynamic) {}
+
+  void apply(std::int64_t a, std::int64_t b, std::int64_t i, const Eigen::Vector3d& p) const {
+    applyImpulse(v, w, im, ii, dyn, a, load3(ra, i), Eigen::Vector3d(-p));
+    applyImpulse(v, w, im, ii, dyn, b, load3(rb, i), p);
+  }
+  Eigen::Vector3d vrel(std::int64_t a, std::int64_t b, std::int64_t i) const {
+    return relativeVelocity(v, w, a, b, load3(ra, i), load3(rb, i));
+  }
+};
+
+// Warm start (Sec. 5.4, "the so-called warm-starting"): scale the previous impulses, bring them back into the
+// admissible set (0 <= p_n <= limit, tangential inside the static cone) and apply them.
+struct WarmStartKernel {
+  SweepViews s;
+  double factor;
+  void operator()(std::int64_t m) const {
+    const std::int64_t a = s.ba(m), b = s.bb(m);
+    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
+      double p = std::min(std::max(factor * s.pn(i), 0.0), s.limit(i));
+      if (!(p == p)) p = 0;   // NaN from 0 * inf never reaches the solve
+      double q1 = factor * s.pt1(i), q2 = factor * s.pt2(i);
+      const double lim = s.mus(i) * p, mag = std::sqrt(q1 * q1 + q2 * q2);
+      if (mag > lim) {
+        const double f = mag > 0 ? lim / mag : 0.0;
+        q1 *= f;
+        q2 *= f;
+      }
+      s.pn(i) = p;
+      s.pt1(i) = q1;
+      s.pt2(i) = q2;
+      s.apply(a, b, i, p * load3(s.n, i) + q1 * load3(s.t1, i) + q2 * load3(s.t2, i));
+    }
+  }
+};
+
+// One projected Gauss-Seidel iteration over a manifold. Friction law: the impulse that would make the
+// contact stick is accepted when it lies inside the static cone mu_s p_n; otherwise the contact slides and
+// the impulse is projected onto the kinetic cone mu_k p_n (disk for Isotropic, per tangent for Pyramid).
+struct VelocityKernel {
+  SweepViews s;
+  bool pyramid;
+  void operator()(std::int64_t m) const {
+    const std::int64_t a = s.ba(m), b = s.bb(m);
+    double change = 0;
+    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
+      const Eigen::Vector3d n = load3(s.n, i);
+      const double vn = n.dot(s.vrel(a, b, i));
+      const double old = s.pn(i);
+      const double p = std::min(std::max(old + s.nmass(i) * (s.target(i) - vn), 0.0), s.limit(i));
+      s.pn(i) = p;
+      change = std::max(change, std::abs(p - old));
+      s.apply(a, b, i, (p - old) * n);
+    }
+    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
+      const Eigen::Vector3d u1 = load3(s.t1, i), u2 = load3(s.t2, i);
+      const Eigen::Vector3d vr = s.vrel(a, b, i);
+      const double v1 = u1.dot(vr), v2 = u2.dot(vr);
+      const double o1 = s.pt1(i), o2 = s.pt2(i);
+      const double stick = s.mus(i) * s.pn(i), slide = s.muk(i) * s.pn(i);
+      double q1, q2;
+      if (!pyramid) {
+        q1 = o1 - s.tmass(i) * v1;
+        q2 = o2 - s.tmass(i) * v2;
+        const double mag = std::sqrt(q1 * q1 + q2 * q2);
+        if (mag > stick && mag > 0) {
+          q1 *= slide / mag;
+          q2 *= slide / mag;
+        }
+      } else {
+        // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
+        q1 = o1 - s.amass(i, 0) * v1;
+        if (std::abs(q1) > stick) q1 = std::copysign(slide, q1);
+        s.apply(a, b, i, (q1 - o1) * u1);
+        const double v2b = u2.dot(s.vrel(a, b, i));
+        q2 = o2 - s.amass(i, 1) * v2b;
+        if (std::abs(q2) > stick) q2 = std::copysign(slide, q2);
+        s.apply(a, b, i, (q2 - o2) * u2);
+        s.pt1(i) = q1;
+        s.pt2(i) = q2;
+        change = std::max(change, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
+        continue;
+      }
+      s.pt1(i) = q1;
+      s.pt2(i) = q2;
+      change = std::max(change, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
+      s.apply(a, b, i, (q1 - o1) * u1 + (q2 - o2) * u2);
+    }
+    s.change(m) = change;
+  }
+};
+
+// Largest complementarity violation of a manifold's rows at the current velocities [m/s] (docs/solver.md):
+// normal: p_n = 0 needs v_n >= target, 0 < p_n < limit needs v_n = target, p_n = limit needs v_n <= target;
+// friction: a sticking contact needs v_t = 0, a sliding one v_t opposite to its friction impulse.
+struct ResidualKernel {
+  SweepViews s;
+  bool pyramid;
+  static double slideViolation(double v, double q) {   // one tangent of the pyramid
+    return q > 0 ? std::max(v, 0.0) : std::max(-v, 0.0);
+  }
+  double operator()(std::int64_t m) const {
+    const std::int64_t a = s.ba(m), b = s.bb(m);
+    double r = 0;
+    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
+      const Eigen::Vector3d vr = s.vrel(a, b, i);
+      const double vn = load3(s.n, i).dot(vr) - s.target(i);
+      const double p = s.pn(i), lim = s.limit(i);
+      double e = p <= 0 ? std::max(-vn, 0.0) : p >= lim ? std::max(vn, 0.0) : std::abs(vn);
+      if (p > 0) {
+        const double v1 = load3(s.t1, i).dot(vr), v2 = load3(s.t2, i).dot(vr);
+        const double q1 = s.pt1(i), q2 = s.pt2(i);
+        const double slide = s.muk(i) * p, tol = 1e-9 * std::max(slide, 1e-300);
+        if (pyramid) {
+          for (int k = 0; k < 2; ++k) {
+            const double q = k == 0 ? q1 : q2, vt = k == 0 ? v1 : v2;
+            e = std::max(e, std::abs(std::abs(q) - slide) <= tol ? slideViolation(vt, q) : std::abs(vt));
+          }
+        } else {
+          const double mag = std::sqrt(q1 * q1 + q2 * q2), vt = std::sqrt(v1 * v1 + v2 * v2);
+          double et = vt;   // sticking: v_t = 0
+          if (std::abs(mag - slide) <= tol && mag > 0) {
+            // Sliding: v_t + |v_t| q/|q| = 0 (friction opposes the slip).
+            et = std::min(et, std::hypot(v1 + vt * q1 / mag, v2 + vt * q2 / mag));
+          }
+          e = std::max(e, et);
+        }
+      }
+      r = std::max(r, e);
+    }
+    return r;
+  }
+};
+
+// One split-impulse iteration (Sec. 5.6): normal rows only, on the pseudo velocities, towards
+// v*_n >= beta/dt * depth, with a non-negative accumulated pseudo impulse. Touching contacts (depth <= 0)
+// keep v*_n >= 0, so pushing one overlap out never drives a body into its other neighbours.
+struct SplitImpulseKernel {
+  SweepViews s;               // v, w are the pseudo velocities
+  Buffer<double> split_target, pseudo;
+  void operator()(std::int64_t m) const {
+    const std::int64_t a = s.ba(m), b = s.bb(m);
+    double change = 0;
+    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
+      const double t = split_target(i);
+      if (t < 0) continue;   // correction disabled for this contact (breakable floe - vessel, Sec. 5.6)
+      const Eigen::Vector3d n = load3(s.n, i);
+      const double vn = n.dot(s.vrel(a, b, i));
+      const double old = pseudo(i);
+      const double p = std::max(old + s.nmass(i) * (t - vn), 0.0);
+      pseudo(i) = p;
+      change = std::max(change, std::abs(p - old));
+      s.apply(a, b, i, (p - old) * n);
+    }
+    s.change(m) = change;
+  }
+};
+
+}  // namespace icetank::solver_detail

@@ -1,0 +1,66 @@
+#pragma once
+// The solver's own copy of the bodies it touches: one flat index space for floes and rigid bodies, with the
+// world-frame inverse inertia precomputed once per step (Metrikin Sec. 5.4: I_i = R I_body R^T, so
+// I_i^-1 = R diag(inv_I_body) R^T). Gathered at the start of the solve, scattered back at its end.
+//
+// Index space: floe i -> i; rigid body j -> floes + j; mass-splitting copies of the vessel follow after
+// (floes + rigid + k). Static and kinematic bodies carry zero inverse mass and `dynamic == 0`; the solve
+// never writes to them, so many constraints of one colour may read the same wall or carriage at once.
+#include "kernels/buffer.hpp"
+#include "kernels/world/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+
+namespace icetank::solver_detail {
+
+using SymBuffer = Kokkos::View<double* [6]>;   // symmetric 3x3 per item: xx, yy, zz, xy, xz, yz
+
+struct SolverBodies {
+  Vec3Buffer x_m{"solver.body.x_m", 0};                 // centre of mass, world
+  Vec3Buffer v_mps{"solver.body.v_mps", 0};             // linear velocity, world
+  Vec3Buffer w_radps{"solver.body.w_radps", 0};         // angular velocity, world
+  Buffer<double> inv_mass_perkg{"solver.body.inv_mass_perkg", 0};
+  SymBuffer inv_inertia_perkgm2{"solver.body.inv_inertia_perkgm2", 0};   // world frame
+  Buffer<std::uint8_t> dynamic{"solver.body.dynamic", 0};               // 1: takes impulses
+  std::int64_t floes = 0;    // floe count of the world at gather time
+  std::int64_t rigid = 0;    // rigid body count
+  std::int64_t copies = 0;   // mass-splitting copies of the vessel after the real bodies
+
+  std::int64_t size() const { return floes + rigid + copies; }
+  // Solver index of a body handle (floe or rigid, see kernels/world/world.hpp).
+  std::int64_t indexOf(BodyHandle h) const {
+    return isRigid(h) ? floes + static_cast<std::int64_t>(handleIndex(h)) : static_cast<std::int64_t>(h);
+  }
+  std::int64_t copyIndex(std::int64_t k) const { return floes + rigid + k; }
+
+  // Copies pose, velocities and inverse mass properties of every body out of the world (floes in parallel).
+  void gather(const World& world);
+  // Appends `k` copies of body `of` whose inverse mass and inertia are k times the body's (mass splitting,
+  // Tonge et al. 2012): each copy carries 1/k of the mass, so averaging their velocities is exact.
+  void makeCopies(std::int64_t of, std::int64_t k);
+  // Averages the copies' velocities (in v, w: the real or the pseudo velocities) into body `of` and resets
+  // every copy to the average.
+  void averageCopies(std::int64_t of, const Vec3Buffer& v, const Vec3Buffer& w) const;
+  // Writes the velocities of the dynamic bodies back into the world.
+  void scatterVelocities(World& world) const;
+};
+
+// y = S a for a symmetric matrix stored as (xx, yy, zz, xy, xz, yz) in row i of S.
+template <class V>
+inline Eigen::Vector3d symMul(const V& s, std::int64_t i, const Eigen::Vector3d& a) {
+  return {s(i, 0) * a.x() + s(i, 3) * a.y() + s(i, 4) * a.z(),
+          s(i, 3) * a.x() + s(i, 1) * a.y() + s(i, 5) * a.z(),
+          s(i, 4) * a.x() + s(i, 5) * a.y() + s(i, 2) * a.z()};
+}
+
+// Adds a.x(), ... to row i of a Vec3 view.
+template <class V>
+inline void add3(const V& v, std::int64_t i, const Eigen::Vector3d& a) {
+  v(i, 0) += a.x();
+  v(i, 1) += a.y();
+  v(i, 2) += a.z();
+}
+
+}  // namespace icetank::solver_detail

@@ -1,0 +1,274 @@
+// Fluid loads (Metrikin 2014, Sec. 5.3.1): buoyancy of clipped meshes and prisms against closed forms and a
+// brute-force column integration, the drag law, the angular drag models, and floe/mesh consistency.
+#include <catch2/catch.hpp>
+
+#include "kernels/fluid_forces.hpp"
+#include "kernels/random.hpp"
+
+#include <cmath>
+#include <vector>
+
+using namespace icetank;
+
+namespace {
+
+Environment quietWater() {
+  Environment e;
+  e.current_mps.setZero();
+  return e;
+}
+
+FluidBodyState at(const Eigen::Vector3d& p, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
+  FluidBodyState s;
+  s.position_m = p;
+  s.orientation = q;
+  s.mass_kg = 1000;
+  s.total_volume_m3 = 8;
+  s.avg_length_m = 7.0 / 3.0;
+  return s;
+}
+
+// A prism mesh of a convex CCW polygon extruded from -h/2 to h/2 (fan caps from vertex 0).
+TriangleMesh prismMesh(const std::vector<Eigen::Vector2d>& poly, double h) {
+  TriangleMesh m;
+  const auto n = static_cast<std::uint32_t>(poly.size());
+  for (const auto& v : poly) m.vertices_m.emplace_back(v.x(), v.y(), -0.5 * h);
+  for (const auto& v : poly) m.vertices_m.emplace_back(v.x(), v.y(), 0.5 * h);
+  for (std::uint32_t k = 1; k + 1 < n; ++k) {
+    m.triangles.push_back({0, k + 1, k});              // bottom, seen from below
+    m.triangles.push_back({n, n + k, n + k + 1});      // top
+  }
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t j = (k + 1) % n;
+    m.triangles.push_back({k, j, n + j});
+    m.triangles.push_back({k, n + j, n + k});
+  }
+  REQUIRE(m.buildConnectivity());
+  return m;
+}
+
+// Brute-force oracle: column integration over a grid aligned with the polygon's axis-parallel edges, so that
+// the cell set is exact and only the kinks of the immersion depth cost accuracy. Body frame; R22 > 0.
+struct BruteForce {
+  double volume = 0;
+  Eigen::Vector3d centroid_body = Eigen::Vector3d::Zero();
+};
+template <class Inside>
+BruteForce columnIntegral(const Inside& inside, double x0, double x1, double y0, double y1, int nx, int ny, double h,
+                          const Eigen::Vector3d& position, const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d up = q.toRotationMatrix().row(2).transpose();
+  const double dx = (x1 - x0) / nx, dy = (y1 - y0) / ny;
+  BruteForce out;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const double x = x0 + (i + 0.5) * dx, y = y0 + (j + 0.5) * dy;
+      if (!inside(x, y)) continue;
+      // submerged where position.z + up.(x, y, z) <= 0, i.e. z <= s
+      const double s = -(position.z() + up.x() * x + up.y() * y) / up.z();
+      const double zt = std::min(std::max(s, -0.5 * h), 0.5 * h);
+      const double len = zt + 0.5 * h;
+      out.volume += len * dx * dy;
+      moment += Eigen::Vector3d(x * len, y * len, 0.5 * (zt * zt - 0.25 * h * h)) * dx * dy;
+    }
+  out.centroid_body = moment / out.volume;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a box mesh's buoyancy is rho g V whether it floats, is fully submerged or is dry", "[kernels][fluid]") {
+  const Environment env = quietWater();
+  const TriangleMesh box = makeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(2, 1, 0.5));   // 4 x 2 x 1
+  const double rho_g = env.water_density_kgpm3 * 9.81;
+
+  SECTION("floating upright: V = L B d and the centre of buoyancy is at -d/2") {
+    const auto q = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+    const FluidLoad f = computeMeshFluidLoad(box, at({3, -1, -0.3}, q), env);
+    CHECK(f.submerged_volume_m3 == Approx(4 * 2 * 0.8).epsilon(1e-13));
+    CHECK(f.force_N.z() == Approx(rho_g * 6.4).epsilon(1e-13));
+    CHECK(f.force_N.head<2>().norm() == Approx(0).margin(1e-9));
+    CHECK(f.center_of_buoyancy_m.x() == Approx(3).epsilon(1e-13));
+    CHECK(f.center_of_buoyancy_m.y() == Approx(-1).epsilon(1e-13));
+    CHECK(f.center_of_buoyancy_m.z() == Approx(-0.4).epsilon(1e-13));
+    CHECK(f.wetted_area_m2 == Approx(8 + 2 * 0.8 * (4 + 2)).epsilon(1e-13));
+    CHECK(f.torque_Nm.norm() == Approx(0).margin(1e-8));
+  }
+  SECTION("fully submerged in any orientation: V = 8 at the centre of the box") {
+    const auto q = Eigen::Quaterniond(Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 3).normalized()));
+    const FluidLoad f = computeMeshFluidLoad(box, at({0, 0, -10}, q), env);
+    CHECK(f.submerged_volume_m3 == Approx(8).epsilon(1e-13));
+    CHECK(f.force_N.z() == Approx(rho_g * 8).epsilon(1e-13));
+    CHECK((f.center_of_buoyancy_m - Eigen::Vector3d(0, 0, -10)).norm() == Approx(0).margin(1e-12));
+    CHECK(f.wetted_area_m2 == Approx(2 * (8 + 4 + 2)).epsilon(1e-13));
+  }
+  SECTION("entirely above the water: no load at all") {
+    const FluidLoad f = computeMeshFluidLoad(box, at({0, 0, 5}), env);
+    CHECK(f.submerged_volume_m3 == 0);
+    CHECK(f.force_N.norm() == 0);
+    CHECK(f.wetted_area_m2 == 0);
+  }
+  SECTION("heeled with the waterline on the sides only: V = A (h/2 - z / R_zz), exactly") {
+    const auto q = Eigen::Quaterniond(Eigen::AngleAxisd(0.15, Eigen::Vector3d::UnitX()));
+    const double z = -0.05;
+    const FluidLoad f = computeMeshFluidLoad(box, at({0, 0, z}, q), env);
+    const double Rzz = q.toRotationMatrix()(2, 2);
+    CHECK(f.submerged_volume_m3 == Approx(8 * (0.5 - z / Rzz)).epsilon(1e-13));
+    CHECK(f.force_N.z() == Approx(rho_g * 8 * (0.5 - z / Rzz)).epsilon(1e-13));
+    // The heeled box's centre of buoyancy moves to the low side: a righting moment about +x (heel is +x).
+    CHECK(f.torque_Nm.x() < 0);
+  }
+}
+
+TEST_CASE("a tilted concave prism's submerged volume and centroid match a brute-force column integral",
+          "[kernels][fluid]") {
+  // L-shaped floe: the cut crosses the top and the bottom faces as well as the sides.
+  const std::vector<Eigen::Vector2d> L = {{-2, -1}, {2, -1}, {2, 0}, {-1, 0}, {-1, 2}, {-2, 2}};
+  const auto inside = [](double x, double y) { return (y < 0) || (x < -1); };
+  const double h = 0.6;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.25, Eigen::Vector3d(1, -2, 0).normalized()));
+  const Eigen::Vector3d p(0.5, 0.2, -0.05);
+  const Environment env = quietWater();
+  FluidBodyState s = at(p, q);
+  const FluidLoad f = computePrismFluidLoad(L.data(), static_cast<int>(L.size()), h, s, env);
+  const BruteForce bf = columnIntegral(inside, -2, 2, -1, 2, 1600, 1200, h, p, q);
+  REQUIRE(bf.volume > 0.5);
+  REQUIRE(bf.volume < 5 * h * 0.95);   // partly dry: the test is about a real cut
+  CHECK(f.submerged_volume_m3 == Approx(bf.volume).epsilon(1e-4));
+  const Eigen::Vector3d cb_body = q.inverse() * (f.center_of_buoyancy_m - p);
+  CHECK((cb_body - bf.centroid_body).norm() == Approx(0).margin(2e-4));
+}
+
+TEST_CASE("drag follows 1/2 rho |u| u (C_d A_proj + C_s A_sub) with the water current as the reference",
+          "[kernels][fluid]") {
+  const TriangleMesh box = makeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(2, 1, 0.5));   // 4 x 2 x 1
+  Environment env = quietWater();
+  env.current_mps = Eigen::Vector3d(0.3, 0, 0);
+  const double rho = env.water_density_kgpm3, d = 0.8;
+  const double A_sub = 8 + 2 * d * (4 + 2);
+  FluidBodyState s = at({0, 0, -0.3});
+
+  SECTION("moving ahead at 1 m/s against a 0.3 m/s following current: relative speed 0.7 m/s") {
+    s.velocity_mps = Eigen::Vector3d(1, 0, 0);
+    const FluidLoad f = computeMeshFluidLoad(box, s, env);
+    const double u = 0.7;
+    CHECK(f.projected_area_m2 == Approx(2 * d).epsilon(1e-13));
+    CHECK(f.drag_N.x() == Approx(-0.5 * rho * u * u * (env.form_drag_coefficient * 2 * d +
+                                                       env.skin_drag_coefficient * A_sub)).epsilon(1e-12));
+    CHECK(f.drag_N.tail<2>().norm() == Approx(0).margin(1e-9));
+  }
+  SECTION("a diagonal flow sees the cosine-weighted areas of both facing sides") {
+    s.velocity_mps = env.current_mps + Eigen::Vector3d(1, 1, 0);
+    const FluidLoad f = computeMeshFluidLoad(box, s, env);
+    const double c = std::sqrt(0.5);
+    CHECK(f.projected_area_m2 == Approx(c * (2 * d + 4 * d)).epsilon(1e-13));
+    const double mag = 0.5 * rho * 2.0 * (env.form_drag_coefficient * f.projected_area_m2 + env.skin_drag_coefficient * A_sub);
+    CHECK(f.drag_N.x() == Approx(-mag * c).epsilon(1e-12));
+    CHECK(f.drag_N.y() == Approx(-mag * c).epsilon(1e-12));
+  }
+  SECTION("a body drifting with the current feels no drag") {
+    s.velocity_mps = env.current_mps;
+    const FluidLoad f = computeMeshFluidLoad(box, s, env);
+    CHECK(f.drag_N.norm() == 0);
+  }
+}
+
+TEST_CASE("both angular drag models give the paper's torque for a yawing box", "[kernels][fluid]") {
+  const TriangleMesh box = makeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(2, 1, 0.5));
+  Environment env = quietWater();
+  env.angular_drag_coefficient = 0.2;
+  FluidBodyState s = at({0, 0, -0.3});   // V_sub = 6.4 of V = 8
+  s.angular_velocity_radps = Eigen::Vector3d(0, 0, 0.5);
+  const double l = 7.0 / 3.0, A_sub = 8 + 2 * 0.8 * 6;
+  SECTION("Catto: -m (V_sub / V) C_a l_avg^2 Omega") {
+    env.angular_drag_model = AngularDragModel::Catto;
+    const FluidLoad f = computeMeshFluidLoad(box, s, env);
+    CHECK(f.torque_Nm.z() == Approx(-1000 * 0.8 * 0.2 * l * l * 0.5).epsilon(1e-12));
+  }
+  SECTION("viscous: -1/2 rho C_a A_sub l_avg^3 |Omega| Omega") {
+    env.angular_drag_model = AngularDragModel::Viscous;
+    const FluidLoad f = computeMeshFluidLoad(box, s, env);
+    CHECK(f.torque_Nm.z() == Approx(-0.5 * env.water_density_kgpm3 * 0.2 * A_sub * l * l * l * 0.25).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("a floe and a box mesh of the same shape get the same fluid load in any pose", "[kernels][fluid]") {
+  FloeBuffers floes;
+  FloeSpec spec;
+  spec.outline_world_m = {{0, 0}, {5, 0}, {5, 2}, {0, 2}};
+  spec.thickness_m = 0.7;
+  floes.append({spec});
+  std::vector<Eigen::Vector2d> body_outline;
+  for (std::uint32_t k = 0; k < floes.vertexCount(0); ++k) body_outline.push_back(floes.vertexBody(0, k));
+  const TriangleMesh mesh = prismMesh(body_outline, spec.thickness_m);
+
+  for (int trial = 0; trial < 50; ++trial) {
+    CounterRng rng(7, RandomStream::IceField, 0, static_cast<std::uint64_t>(trial));
+    const Eigen::Vector3d axis = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(rng.uniform(-3, 3), axis));
+    const Eigen::Vector3d p(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-2, 2));
+    const Eigen::Vector3d v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Eigen::Vector3d w(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    Environment env = quietWater();
+    env.current_mps = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0);
+    env.angular_drag_model = trial % 2 ? AngularDragModel::Catto : AngularDragModel::Viscous;
+    store3(floes.position_m, 0, p);
+    storeQuat(floes.orientation, 0, q);
+    store3(floes.velocity_mps, 0, v);
+    store3(floes.angular_velocity_radps, 0, w);
+    const FluidLoad a = computeFloeFluidLoad(floes, 0, env);
+    FluidBodyState s = at(p, q);
+    s.velocity_mps = v;
+    s.angular_velocity_radps = w;
+    s.mass_kg = floes.mass_kg(0);
+    s.total_volume_m3 = 10 * 0.7;
+    s.avg_length_m = meshAverageLength(mesh);
+    const FluidLoad b = computeMeshFluidLoad(mesh, s, env);
+    const double scale = 1 + b.force_N.norm();
+    CHECK(a.submerged_volume_m3 == Approx(b.submerged_volume_m3).margin(1e-12));
+    CHECK((a.force_N - b.force_N).norm() <= 1e-10 * scale);
+    CHECK((a.torque_Nm - b.torque_Nm).norm() <= 1e-10 * scale * 6);
+    CHECK(a.wetted_area_m2 == Approx(b.wetted_area_m2).margin(1e-11));
+  }
+}
+
+TEST_CASE("the floe kernel adds gravity plus the scalar fluid load to every floe", "[kernels][fluid]") {
+  FloeBuffers floes;
+  std::vector<FloeSpec> specs;
+  for (int i = 0; i < 700; ++i) {   // above the serial cut-off, so the kernel really runs in parallel
+    CounterRng rng(3, RandomStream::IceField, 0, static_cast<std::uint64_t>(i));
+    FloeSpec s;
+    const double r = rng.uniform(0.5, 3);
+    const int n = rng.integer(3, 9);
+    for (int k = 0; k < n; ++k) {
+      const double t = 2 * M_PI * k / n;
+      s.outline_world_m.emplace_back(10.0 * i + r * std::cos(t), r * std::sin(t));
+    }
+    s.thickness_m = rng.uniform(0.2, 1.5);
+    s.center_z_m = rng.uniform(-0.5, 0.5);
+    s.velocity_mps = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), 0);
+    s.angular_velocity_radps = Eigen::Vector3d(0.1 * rng.uniform(-1, 1), 0, rng.uniform(-1, 1));
+    specs.push_back(s);
+  }
+  floes.append(specs);
+  Environment env;
+  env.current_mps = Eigen::Vector3d(0.2, -0.1, 0);
+  for (int c = 0; c < 3; ++c) floes.force_N(5, c) = 1.0;   // loads are added, not overwritten
+  applyFloeGravityAndFluid(floes, env, {IceMaterial{}});
+  for (std::int64_t i = 0; i < floes.size(); ++i) {
+    const FluidLoad f = computeFloeFluidLoad(floes, i, env);
+    Eigen::Vector3d expected = f.force_N + floes.mass_kg(i) * env.gravity_mps2;
+    if (i == 5) expected += Eigen::Vector3d::Ones();
+    REQUIRE(load3(floes.force_N, i) == expected);   // bitwise: same code, any thread count
+    REQUIRE(load3(floes.torque_Nm, i) == f.torque_Nm);
+  }
+}
+
+TEST_CASE("a floe naming a material that does not exist is rejected before the kernel runs", "[kernels][fluid]") {
+  FloeBuffers floes;
+  FloeSpec s;
+  s.outline_world_m = {{0, 0}, {1, 0}, {0, 1}};
+  s.material = 2;
+  floes.append({s});
+  CHECK_THROWS_AS(applyFloeGravityAndFluid(floes, Environment{}, {IceMaterial{}}), std::invalid_argument);
+}
