@@ -47,6 +47,7 @@ add_library(icetank_library INTERFACE)
 target_link_libraries(icetank_library INTERFACE icetank_scenarios icetank_fracture icetank_solver icetank_collision
                       icetank_io icetank_kernels)
 add_subdirectory(apps)
+include(cmake/IcetankInstall.cmake)
 
 if(ICETANK_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,6 @@
 // with per-stage timings, the wall-clock time and the ratio of simulated to wall time (Metrikin Sec. 6).
 #include "apps/commands.hpp"
 #include "io/input_error.hpp"
-#include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
@@ -27,12 +26,6 @@ std::string formatDuration(double s) {
   return buf;
 }
 }  // namespace
-
-// Loads SCENARIO.xml or a built-in scenario name; shared with `check` and `sweep`.
-Scenario loadScenarioArgument(const std::string& arg) {
-  if (const BuiltinScenario* b = findBuiltinScenario(arg)) return readScenarioText(b->xml, "builtin:" + arg, ".");
-  return readScenarioFile(arg);
-}
 
 int runCommand(const Args& args) {
   std::string scenario_arg, out_dir;
@@ -63,7 +56,7 @@ int runCommand(const Args& args) {
   }
   Scenario scenario;
   try {
-    scenario = loadScenarioArgument(scenario_arg);
+    scenario = loadScenario(scenario_arg);
   } catch (const InputError& e) {
     std::cerr << "icetank run: " << e.what() << "\n";
     return 1;

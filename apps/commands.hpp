@@ -1,8 +1,6 @@
 #pragma once
 // Sub-commands of the `icetank` command line, one file each (apps/cmd_<name>.cpp).
 // Each takes the arguments after its name and returns the process exit code (0 ok, 1 failure, 2 usage).
-#include "io/scenario.hpp"
-
 #include <string>
 #include <vector>
 
@@ -19,9 +17,6 @@ int fieldCommand(const Args& args);    // icetank field SCENARIO.xml --svg FIELD
 int renderCommand(const Args& args);   // icetank render RESULT.h5 --time T --png FILE.png [--every N]
 int viewCommand(const Args& args);     // icetank view RESULT.h5 [--port P]
 int sweepCommand(const Args& args);    // icetank sweep SWEEP.xml --out DIR [--task N] [--jobs J]
-
-// Loads SCENARIO.xml, or a built-in scenario by name (cmd_run.cpp); throws InputError.
-Scenario loadScenarioArgument(const std::string& file_or_name);
 
 
 }  // namespace icetank::cli

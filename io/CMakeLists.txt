@@ -12,3 +12,5 @@ target_sources(icetank_io PRIVATE csv_writer.cpp hdf5_file.cpp result_writer.cpp
                                   png_writer.cpp top_view_render.cpp)
 target_link_libraries(icetank_io PRIVATE ZLIB::ZLIB CGAL::CGAL)
 target_sources(icetank_io PRIVATE obj_mesh.cpp mesh_checks.cpp detail/obj_reader.cpp detail/convex_piece.cpp)
+target_sources(icetank_io PRIVATE scenario_reader.cpp detail/xml_element.cpp detail/scenario_sections.cpp
+               detail/scene_section.cpp detail/scenario_validation.cpp)

@@ -3,6 +3,8 @@
 
 #include "io/input_error.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>

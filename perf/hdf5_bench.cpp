@@ -1,10 +1,14 @@
 // Output throughput: writing time series and floe snapshots into the HDF5 result (issue 2 "Output").
 //
-//   hdf5_bench [--steps 10000] [--floes 100000] [--snapshots 4] [--threads N] [--out DIR]
+//   hdf5_bench [--steps 10000] [--floes 100000] [--snapshots 4] [--threads N] [--out DIR] [--keep 1]
+//
+// --keep 1 leaves the result in DIR (floes drift and a box vessel moves between snapshots), which makes a
+// small sample file for the viewer test: hdf5_bench --steps 200 --floes 300 --snapshots 20 --out DIR --keep 1
 //
 // Prints machine-readable lines; the baseline is a plain fwrite of the same raw bytes in the same process
 // (what an unstructured, uncompressed dump would cost), reported as ratio_vs_fwrite.
 #include "io/result_writer.hpp"
+#include "kernels/geometry/triangle_mesh.hpp"
 #include "kernels/runtime.hpp"
 
 #include <unistd.h>
@@ -53,6 +57,7 @@ double fwriteSeconds(const std::string& path, const std::vector<char>& bytes) {
 int main(int argc, char** argv) {
   long steps = 10000, floes = 100000, snapshots = 4;
   int threads = 0;
+  bool keep = false;
   std::string out = std::filesystem::temp_directory_path() / ("icetank_hdf5_bench_" + std::to_string(::getpid()));
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -61,6 +66,7 @@ int main(int argc, char** argv) {
     else if (a == "--snapshots") snapshots = std::atol(argv[i + 1]);
     else if (a == "--threads") threads = std::atoi(argv[i + 1]);
     else if (a == "--out") out = argv[i + 1];
+    else if (a == "--keep") keep = std::atoi(argv[i + 1]) != 0;
   }
   Runtime runtime(threads);
 
@@ -70,7 +76,7 @@ int main(int argc, char** argv) {
     std::vector<FloeSpec> specs(static_cast<std::size_t>(floes));
     const long side = static_cast<long>(std::ceil(std::sqrt(static_cast<double>(floes))));
     for (long k = 0; k < floes; ++k) {
-      const double cx = 1.5 * (k % side), cy = 1.5 * (k / side), t = 0.1 * (k % 17);
+      const double cx = 8 + 1.5 * (k % side), cy = 1.5 * (k / side) - 0.75 * side, t = 0.1 * (k % 17);
       for (int v = 0; v < 5; ++v) {
         const double a = t + 2 * M_PI * v / 5;
         specs[static_cast<std::size_t>(k)].outline_world_m.emplace_back(cx + 0.6 * std::cos(a), cy + 0.6 * std::sin(a));
@@ -78,9 +84,19 @@ int main(int argc, char** argv) {
       specs[static_cast<std::size_t>(k)].velocity_mps = {0.01 * (k % 7), 0, 0};
     }
     world.floes.append(specs);
+    RigidBody v;
+    v.name = "box";
+    v.role = BodyRole::Vessel;
+    v.collision_pieces.push_back(makeBox({0, 0, 0}, {3, 1, 0.5}, "hull"));
+    v.position_m = {3, 0, 0};
+    world.bodies.push_back(v);
+    world.vessel = 0;
   }
 
   Scenario sc;
+  const double field_m = 1.5 * std::ceil(std::sqrt(static_cast<double>(floes)));
+  sc.scene.tank.length_m = field_m + 20;
+  sc.scene.tank.width_m = field_m + 4;
   sc.output.csv_file = "";   // the CSV is text formatting, not HDF5: measured by nobody here
   sc.output.snapshot_interval_steps = 0;
   std::filesystem::remove_all(out);
@@ -107,6 +123,8 @@ int main(int argc, char** argv) {
   for (long k = 0; k < snapshots; ++k) {
     world.step = steps + k;
     world.time_s = 0.01 * static_cast<double>(world.step);
+    world.bodies[0].position_m.x() += 0.5;   // the vessel advances, the floes drift (for the viewer sample)
+    for (std::int64_t i = 0; i < world.floes.size(); ++i) world.floes.position_m(i, 0) += 0.05;
     t0 = now_s();
     const FloeSnapshot snap = captureSnapshot(world);
     capture_s += now_s() - t0;
@@ -138,6 +156,7 @@ int main(int argc, char** argv) {
               snapshot_bytes * static_cast<double>(snapshots) / 1e6 / write_s, snapshot_bytes / static_cast<double>(floes),
               raw_s > 0 ? (write_s / static_cast<double>(snapshots)) / raw_s : 0.0, file_mb,
               static_cast<unsigned long long>(hash));
-  std::filesystem::remove_all(out);
+  if (!keep) std::filesystem::remove_all(out);
+  else std::printf("kept %s\n", writer.hdf5Path().c_str());
   return 0;
 }

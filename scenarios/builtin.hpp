@@ -15,4 +15,8 @@ const std::vector<BuiltinScenario>& builtinScenarios();
 // The scenario called `name`, or nullptr.
 const BuiltinScenario* findBuiltinScenario(const std::string& name);
 
+// A scenario file, or a built-in scenario by name (`icetank run default`). Throws InputError.
+struct Scenario;
+Scenario loadScenario(const std::string& file_or_name);
+
 }  // namespace icetank

@@ -57,6 +57,64 @@ void clipHalfPlane(const std::vector<Eigen::Vector2d>& in, const Eigen::Vector2d
   }
 }
 
+// Sec. 5.2.1 normal accumulation: every edge of the clipped part whose two ends lie within 1e-8 m of one
+// section edge (Alg. 5) adds that section edge's hull normal. Weighted by the edge's length, where the paper
+// adds unit normals: a hull face cut into many small triangles then counts as much as one large triangle, so
+// the patch normal does not depend on the tessellation. Consecutive part edges follow consecutive section
+// edges, so the search starts where the last one matched.
+Eigen::Vector3d accumulateHullNormal(const std::vector<Eigen::Vector2d>& part, const HullSection& S,
+                                     std::uint32_t b, std::uint32_t n) {
+  Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
+  std::uint32_t hint = 0;
+  for (std::size_t e = 0; e < part.size(); ++e) {
+    const Eigen::Vector2d& r1 = part[e];
+    const Eigen::Vector2d& r2 = part[(e + 1) % part.size()];
+    for (std::uint32_t t = 0; t < n; ++t) {
+      const std::uint32_t s = (hint + t) % n;
+      const Eigen::Vector2d& s1 = S.points_m[b + s];
+      const Eigen::Vector2d& s2 = S.points_m[b + (s + 1) % n];
+      if (pointEdgeDistance(r1, s1, s2) < kCoincide_m && pointEdgeDistance(r2, s1, s2) < kCoincide_m) {
+        n_ice += (r2 - r1).norm() * S.normals[b + s];
+        hint = s;
+        break;
+      }
+    }
+  }
+  return n_ice;
+}
+
+// A clipped part: its points in a flat buffer, its area terms and the patch (lowest part index) it joins.
+struct Part {
+  std::uint32_t begin = 0, count = 0, group = 0;
+  double area_m2 = 0;
+  Eigen::Vector2d moment_m3 = Eigen::Vector2d::Zero();   // area * centroid
+  Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
+};
+
+// True when two parts share a piece of boundary of positive length (adjacent convex pieces of one ice body:
+// the parts meet along the pieces' common edge, running it in opposite directions).
+bool partsTouch(const std::vector<Eigen::Vector2d>& pts, const Part& A, const Part& B) {
+  for (std::uint32_t i = 0; i < A.count; ++i) {
+    const Eigen::Vector2d& a0 = pts[A.begin + i];
+    const Eigen::Vector2d& a1 = pts[A.begin + (i + 1) % A.count];
+    const Eigen::Vector2d d = a1 - a0;
+    const double len = d.norm();
+    if (len < kCoincide_m) continue;
+    const Eigen::Vector2d u = d / len;
+    for (std::uint32_t j = 0; j < B.count; ++j) {
+      const Eigen::Vector2d& b0 = pts[B.begin + j];
+      const Eigen::Vector2d& b1 = pts[B.begin + (j + 1) % B.count];
+      const Eigen::Vector2d w0 = b0 - a0, w1 = b1 - a0;
+      if (std::abs(u.x() * w0.y() - u.y() * w0.x()) > kCoincide_m) continue;   // b0 off the line of a
+      if (std::abs(u.x() * w1.y() - u.y() * w1.x()) > kCoincide_m) continue;   // b1 off the line of a
+      const double t0 = u.dot(w0), t1 = u.dot(w1);
+      const double overlap = std::min(len, std::max(t0, t1)) - std::max(0.0, std::min(t0, t1));
+      if (overlap > kCoincide_m) return true;
+    }
+  }
+  return false;
+}
+
 struct Aabb2 {
   Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};
   void add(const Eigen::Vector2d& p) {
@@ -102,6 +160,8 @@ struct CrushingConstraint::Group {
   std::vector<Aabb2> piece_boxes;
   std::vector<Eigen::Vector2d> loop, clip_a, clip_b;
   std::vector<Eigen::Vector2d> patch_2d;             // per patch: in-plane load point
+  std::vector<Part> parts;                            // clipped parts of the current section loop
+  std::vector<Eigen::Vector2d> part_points;
 };
 
 CrushingConstraint::CrushingConstraint(const RigidBody& vessel)
@@ -254,16 +314,15 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
   slicer_.slice(vessel, G.plane, footprint, G.section, G.scratch);
   const HullSection& S = G.section;
 
-  // Section ∩ ice, one patch per section loop (its parts in the convex pieces merged).
+  // Section ∩ ice: clip every loop against every convex piece; the parts of one loop that touch along a
+  // piece boundary are one patch (what a boolean intersection with the whole outline gives), parts that do
+  // not touch are separate patches.
   for (std::size_t L = 0; L < S.loopCount(); ++L) {
     const std::uint32_t b = S.loop_offset[L], n = S.loopSize(L);
     Aabb2 box;
     for (std::uint32_t k = b; k < b + n; ++k) box.add(S.points_m[k]);
-    double area = 0;
-    Eigen::Vector2d moment = Eigen::Vector2d::Zero();
-    Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
-    double best_part_area = 0;
-    CrushingPatch patch;
+    G.parts.clear();
+    G.part_points.clear();
     for (std::size_t pc = 0; pc < n_pieces; ++pc) {
       if (!box.overlaps(G.piece_boxes[pc])) continue;
       const auto& P = G.pieces[pc];
@@ -276,46 +335,56 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
       if (part.size() < 3) continue;
       const double a = signedArea(part);
       if (!(a > kMinPatchArea_m2)) continue;
-      area += a;
-      moment += a * centroid(part);
-      // Alg. 5 accumulation: an edge of the part that coincides with a section edge adds that edge's hull
-      // normal (the face normal of the triangle it lies in). Consecutive part edges follow consecutive
-      // section edges, so the search starts where the last one matched.
-      std::uint32_t hint = 0;
-      for (std::size_t e = 0; e < part.size(); ++e) {
-        const Eigen::Vector2d& r1 = part[e];
-        const Eigen::Vector2d& r2 = part[(e + 1) % part.size()];
-        for (std::uint32_t t = 0; t < n; ++t) {
-          const std::uint32_t s = (hint + t) % n;
-          const Eigen::Vector2d& s1 = S.points_m[b + s];
-          const Eigen::Vector2d& s2 = S.points_m[b + (s + 1) % n];
-          if (pointEdgeDistance(r1, s1, s2) < kCoincide_m && pointEdgeDistance(r2, s1, s2) < kCoincide_m) {
-            n_ice += S.normals[b + s];
-            hint = s;
-            break;
-          }
-        }
-      }
-      if (a > best_part_area) {   // a merged patch reports its largest part as its polygon
-        best_part_area = a;
-        patch.polygon_m.clear();
-        for (const auto& p : part) patch.polygon_m.push_back(G.plane.toWorld(p).head<2>());
-      }
+      Part pt;
+      pt.begin = static_cast<std::uint32_t>(G.part_points.size());
+      pt.count = static_cast<std::uint32_t>(part.size());
+      pt.area_m2 = a;
+      pt.moment_m3 = a * centroid(part);
+      pt.n_ice = accumulateHullNormal(part, S, b, n);
+      pt.group = static_cast<std::uint32_t>(G.parts.size());
+      G.part_points.insert(G.part_points.end(), part.begin(), part.end());
+      G.parts.push_back(pt);
     }
-    if (!(area > kMinPatchArea_m2)) continue;
-    const double n_len = n_ice.norm();
-    if (!(n_len > 0)) continue;                                 // no hull edge in the overlap: invalid
-    const Eigen::Vector3d normal = -n_ice / n_len;               // from the ice into the vessel
-    if (normal.dot(G.plane.n) < kNormalZInvalid) continue;       // pointing from the hull into the ice
-    const Eigen::Vector2d c2 = moment / area;
-    patch.ice = G.ice;
-    patch.floe_index = G.floe;
-    patch.level_ice = G.level_ice;
-    patch.area_m2 = area;
-    patch.normal = normal;
-    patch.load_point_m = G.plane.toWorld(c2);
-    G.patches.push_back(std::move(patch));
-    G.patch_2d.push_back(c2);
+    // Connected parts: union by shared boundary, every part labelled with its lowest connected part.
+    for (std::size_t i = 0; i < G.parts.size(); ++i)
+      for (std::size_t j = i + 1; j < G.parts.size(); ++j)
+        if (G.parts[j].group != G.parts[i].group && partsTouch(G.part_points, G.parts[i], G.parts[j])) {
+          const std::uint32_t from = G.parts[j].group, to = G.parts[i].group;
+          for (Part& q : G.parts)
+            if (q.group == from) q.group = to;
+        }
+    for (std::size_t r = 0; r < G.parts.size(); ++r) {
+      if (G.parts[r].group != r) continue;   // not the first part of its patch
+      double area = 0;
+      Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+      Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
+      const Part* largest = nullptr;
+      for (const Part& q : G.parts) {
+        if (q.group != r) continue;
+        area += q.area_m2;
+        moment += q.moment_m3;
+        n_ice += q.n_ice;
+        if (largest == nullptr || q.area_m2 > largest->area_m2) largest = &q;
+      }
+      const double n_len = n_ice.norm();
+      if (!(n_len > 0)) continue;                                 // no hull edge in the overlap: invalid
+      const Eigen::Vector3d normal = -n_ice / n_len;               // from the ice into the vessel
+      if (normal.dot(G.plane.n) < kNormalZInvalid) continue;       // pointing from the hull into the ice
+      CrushingPatch patch;
+      // A patch of several parts reports its largest part as its polygon (area, load point and normal are
+      // those of the whole patch).
+      for (std::uint32_t k = largest->begin; k < largest->begin + largest->count; ++k)
+        patch.polygon_m.push_back(G.plane.toWorld(G.part_points[k]).head<2>());
+      const Eigen::Vector2d c2 = moment / area;
+      patch.ice = G.ice;
+      patch.floe_index = G.floe;
+      patch.level_ice = G.level_ice;
+      patch.area_m2 = area;
+      patch.normal = normal;
+      patch.load_point_m = G.plane.toWorld(c2);
+      G.patches.push_back(std::move(patch));
+      G.patch_2d.push_back(c2);
+    }
   }
   if (G.patches.empty()) return;
 

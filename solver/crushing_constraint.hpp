@@ -15,9 +15,10 @@
 //   1. collect the vessel's ice-structure contacts, group them by ice body (sorted by handle, then contact);
 //   2. in parallel over the groups (each writes its own slot): slice the hull at the ice's top face
 //      (HullSlicer), clip every section loop against every convex piece of the ice (Sutherland–Hodgman, exact
-//      for a convex clip region), accumulate the hull normals of the clipped edges that coincide with section
-//      edges (Alg. 5, 1e-8 m), reject invalid patches, draw gamma from CounterRng(seed, CrushingGamma, step,
-//      floe id), associate every contact with the patch whose vertical load point is nearest (Sec. 5.2.2);
+//      for a convex clip region; parts touching along a piece boundary form one patch), accumulate the hull
+//      normals of the clipped edges that coincide with section edges (Alg. 5, 1e-8 m; length-weighted, see
+//      docs/crushing.md), reject invalid patches, draw gamma from CounterRng(seed, CrushingGamma, step,
+//      floe id), associate every contact with the patch whose vertical load point (area centroid) is nearest;
 //   3. serially, in group order, append the patches to CrushingPatches and number them;
 //   4. in parallel over the groups, write impulse_limit_Ns and patch_id into the contacts and switch off the
 //      split-impulse position correction of breakable ice against the vessel.

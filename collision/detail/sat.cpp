@@ -61,7 +61,9 @@ SatResult satQuery(const ConvexShape& A, const ConvexShape& B, const Eigen::Vect
       r.axis = m;
       return r;
     }
-    if (d < best_face) {
+    // Parallel faces of A and B tie in exact arithmetic; B must win clearly, else rounding would flip the
+    // reference face (and the feature ids, and the warm start) from step to step.
+    if (d < best_face - kFaceTie_m) {
       best_face = d;
       r.kind = AxisKind::FaceB;
       r.feature_a = -1;

@@ -6,7 +6,8 @@
 // +n_A), face normals of B (pushed along -n_B), and cross products of an edge direction of A with one of B,
 // both signs. For convex polytopes the smallest overlap over these axes is the penetration depth, and any
 // axis with negative overlap separates the pieces. Faces win ties with edges (within kFaceBias_m) so that
-// resting contacts get a full face manifold rather than a single edge point.
+// resting contacts get a full face manifold rather than a single edge point; faces of A win ties with
+// faces of B (within kFaceTie_m), so parallel faces keep one reference face from step to step.
 //
 // Prism fast path: when both pieces are upright prisms, every edge-edge cross product is either vertical
 // (same as the top/bottom faces) or a horizontal edge normal (same as a side face), so the face axes alone
@@ -19,6 +20,7 @@ namespace icetank::collision_detail {
 
 inline constexpr double kContactBreaking_m = 1e-10;   // Metrikin Sec. 5.1
 inline constexpr double kFaceBias_m = 1e-7;           // an edge axis must be this much shallower to win
+inline constexpr double kFaceTie_m = 1e-9;            // a face of B must be this much shallower than A's
 
 enum class AxisKind : std::uint8_t { FaceA, FaceB, EdgeEdge };
 

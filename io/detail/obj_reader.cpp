@@ -5,6 +5,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include <Eigen/Geometry>
+
 #include <array>
 #include <cmath>
 #include <cstdio>

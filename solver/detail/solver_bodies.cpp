@@ -41,7 +41,8 @@ void SolverBodies::gather(const World& world) {
   growTo(dynamic, n);
 
   const FloeBuffers& f = world.floes;
-  const auto fx = f.position_m, fv = f.velocity_mps, fw = f.angular_velocity_radps, fq = f.orientation;
+  const auto fx = f.position_m, fv = f.velocity_mps, fw = f.angular_velocity_radps;
+  const auto fq = f.orientation;
   const auto fim = f.inv_mass_perkg;
   const auto fii = f.inv_inertia_body_perkgm2;
   const auto x = x_m, v = v_mps, w = w_radps;

@@ -1,3 +1,6 @@
 # tests/collision: suites of this stage (icetank_add_test_suite, see tests/CMakeLists.txt).
-icetank_add_test_suite(test_sat SOURCES test_sat.cpp LIBS icetank_collision CGAL::CGAL)
+# Convex contact geometry (SAT, prism fast path, manifolds); the oracle is a CGAL hull of A - B.
+icetank_add_test_suite(test_sat SOURCES test_sat.cpp test_prism_fast_path.cpp test_manifold.cpp
+  LIBS icetank_collision CGAL::CGAL)
+icetank_add_test_suite(test_broad_phase SOURCES test_broad_phase.cpp LIBS icetank_collision icetank_bench_scenes)
 icetank_add_test_suite(test_hull_slicer SOURCES test_hull_slicer.cpp LIBS icetank_library)

@@ -37,6 +37,14 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// Removes this process's temporary files when the suite ends (a forked child leaves by _Exit, not here).
+struct TempCleanup {
+  ~TempCleanup() {
+    std::error_code ec;
+    std::filesystem::remove_all(std::filesystem::temp_directory_path() / ("icetank_test_csv_" + std::to_string(::getpid())), ec);
+  }
+} temp_cleanup;
+
 }  // namespace
 
 TEST_CASE("the CSV header names each component of the selected channels with its unit", "[io][csv]") {

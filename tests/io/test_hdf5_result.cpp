@@ -116,6 +116,14 @@ void checkSeriesEqual(const ResultReader& r, const std::vector<StepRecord>& writ
   }
 }
 
+// Removes this process's temporary files when the suite ends (a forked child leaves by _Exit, not here).
+struct TempCleanup {
+  ~TempCleanup() {
+    std::error_code ec;
+    std::filesystem::remove_all(std::filesystem::temp_directory_path() / ("icetank_test_hdf5_" + std::to_string(::getpid())), ec);
+  }
+} temp_cleanup;
+
 }  // namespace
 
 TEST_CASE("time series read back bit for bit equal to what was written, across flush boundaries",

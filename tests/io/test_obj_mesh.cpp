@@ -85,7 +85,8 @@ TEST_CASE("garbage, empty and faceless files give an InputError, never a crash",
   CHECK_THAT(fluidError(scratch("test_obj_text.obj", "hello world\nthis is not a mesh\n")), Contains("no faces"));
   CHECK_THAT(fluidError(scratch("test_obj_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")),
              Contains("face 1") && Contains("out of range"));
-  CHECK_THAT(fluidError(scratch("test_obj_nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")),
+  // A coordinate that overflows on scaling (tinyobjloader itself never yields a non-finite number).
+  CHECK_THAT(fluidError(scratch("test_obj_nan.obj", "v 0 0 10\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), 1e308),
              Contains("vertex 1") && Contains("finite"));
   CHECK_THAT(fluidError(scratch("test_obj_two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n")),
              Contains("fewer than 3"));

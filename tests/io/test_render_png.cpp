@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using namespace icetank;
 
@@ -90,6 +92,15 @@ FloeSpec rectangle(double x0, double y0, double a, double b) {
   s.thickness_m = 0.5;
   return s;
 }
+
+// Removes this process's temporary files when the suite ends (a forked child leaves by _Exit, not here).
+struct TempCleanup {
+  ~TempCleanup() {
+    std::error_code ec;
+    for (const char* d : {"icetank_test_png_", "icetank_test_render_"})
+      std::filesystem::remove_all(std::filesystem::temp_directory_path() / (d + std::to_string(::getpid())), ec);
+  }
+} temp_cleanup;
 
 struct Rect {
   double x0, y0, x1, y1;

@@ -2,3 +2,12 @@
 icetank_add_test_suite(test_vessel_control SOURCES test_vessel_control.cpp LIBS icetank_scenarios)
 # Ice field generation (scenarios/icefield): one suite per concept.
 icetank_add_test_suite(test_icefield_random SOURCES test_icefield_random.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_geometry SOURCES test_icefield_geometry.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_grid SOURCES test_icefield_grid.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_size_distributed SOURCES test_icefield_size_distributed.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_dense SOURCES test_icefield_dense.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_level SOURCES test_icefield_level.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_properties SOURCES test_icefield_properties.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_validation SOURCES test_icefield_validation.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_icefield_stats SOURCES test_icefield_stats.cpp LIBS icetank_scenarios)
+icetank_add_test_suite(test_hulls SOURCES test_hulls.cpp LIBS icetank_scenarios)

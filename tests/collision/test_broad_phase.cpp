@@ -1,0 +1,221 @@
+// Broad phase: the pair list equals a brute-force all-pairs AABB oracle on random fields (several sizes,
+// floes of very different sizes, tilted floes, walls, a vessel, level ice, a dynamic body), is sorted and
+// unique, and is the same at 1 and 2 threads and between calls that reuse the buffers.
+#include <catch2/catch.hpp>
+
+#include "collision/broad_phase.hpp"
+#include "kernels/random.hpp"
+#include "kernels/runtime.hpp"
+#include "scenarios/bench_scenes.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace icetank;
+
+namespace {
+
+struct Box {
+  Eigen::Vector3d lo, hi;
+};
+bool overlap(const Box& a, const Box& b) {
+  return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
+}
+
+// Piece boxes of a rigid body, computed here from the raw geometry.
+std::vector<Box> pieceBoxes(const World& w, std::size_t r) {
+  std::vector<Box> out;
+  for (const LevelIce& sheet : w.level_ice) {
+    if (sheet.body != r) continue;
+    for (const auto& poly : sheet.convex_pieces_m) {
+      Box b{Eigen::Vector3d::Constant(1e300), Eigen::Vector3d::Constant(-1e300)};
+      for (const auto& v : poly) {
+        b.lo = b.lo.cwiseMin(Eigen::Vector3d(v.x(), v.y(), sheet.top_z_m - sheet.thickness_m));
+        b.hi = b.hi.cwiseMax(Eigen::Vector3d(v.x(), v.y(), sheet.top_z_m));
+      }
+      out.push_back(b);
+    }
+    return out;
+  }
+  const RigidBody& rb = w.bodies[r];
+  for (const auto& piece : rb.collision_pieces) {
+    Box b{Eigen::Vector3d::Constant(1e300), Eigen::Vector3d::Constant(-1e300)};
+    for (const auto& v : piece.vertices_m) {
+      const Eigen::Vector3d x = rb.position_m + rb.orientation * v;
+      b.lo = b.lo.cwiseMin(x);
+      b.hi = b.hi.cwiseMax(x);
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<BodyPair> bruteForce(const World& w) {
+  std::vector<BodyPair> out;
+  const std::int64_t n = w.floes.size();
+  std::vector<Box> fb(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i) fb[static_cast<std::size_t>(i)] = {load3(w.floes.aabb_min_m, i), load3(w.floes.aabb_max_m, i)};
+  for (std::int64_t i = 0; i < n; ++i)
+    for (std::int64_t j = i + 1; j < n; ++j)
+      if (overlap(fb[static_cast<std::size_t>(i)], fb[static_cast<std::size_t>(j)])) out.push_back({floeHandle(i), floeHandle(j)});
+  for (std::size_t r = 0; r < w.bodies.size(); ++r) {
+    const auto boxes = pieceBoxes(w, r);
+    for (std::int64_t i = 0; i < n; ++i)
+      for (const Box& b : boxes)
+        if (overlap(b, fb[static_cast<std::size_t>(i)])) {
+          out.push_back({floeHandle(i), rigidHandle(r)});
+          break;
+        }
+    for (std::size_t s = r + 1; s < w.bodies.size(); ++s) {
+      const RigidBody &A = w.bodies[r], &B = w.bodies[s];
+      const bool vl = (A.role == BodyRole::Vessel && B.role == BodyRole::LevelIce) ||
+                      (A.role == BodyRole::LevelIce && B.role == BodyRole::Vessel);
+      if (!(A.isDynamic() || B.isDynamic() || vl)) continue;
+      bool hit = false;
+      for (const Box& a : boxes)
+        for (const Box& b : pieceBoxes(w, s)) hit = hit || overlap(a, b);
+      if (hit) out.push_back({rigidHandle(r), rigidHandle(s)});
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Polygon2 randomPolygon(CounterRng& rng, const Eigen::Vector2d& c, double r) {
+  std::vector<double> t(static_cast<std::size_t>(rng.integer(3, 9)));
+  for (auto& a : t) a = rng.uniform(0, 2 * M_PI);
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  Polygon2 p;
+  for (double a : t) p.push_back(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  if (p.size() < 3) p = {c + Eigen::Vector2d(-r, -r), c + Eigen::Vector2d(r, -r), c + Eigen::Vector2d(0, r)};
+  return p;
+}
+
+// n floes in a square of side `side_m`, a few of them giant; some tilted; optionally the rigid bodies.
+World randomWorld(std::uint64_t seed, int n, double side_m, bool rigid) {
+  World w;
+  std::vector<FloeSpec> specs;
+  for (int i = 0; i < n; ++i) {
+    CounterRng rng(seed, RandomStream::IceField, 11, static_cast<std::uint64_t>(i));
+    const double r = i % 97 == 5 ? rng.uniform(20, 60) : rng.uniform(0.3, 3.0);
+    FloeSpec s;
+    s.outline_world_m = randomPolygon(rng, {rng.uniform(0, side_m), rng.uniform(0, side_m)}, r);
+    s.thickness_m = rng.uniform(0.2, 2.0);
+    s.center_z_m = rng.uniform(-1.0, 1.0);
+    specs.push_back(s);
+  }
+  w.floes.append(specs);
+  for (int i = 0; i < n; i += 3) {   // tilt every third floe
+    CounterRng rng(seed, RandomStream::IceField, 12, static_cast<std::uint64_t>(i));
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(rng.uniform(0, 0.8), Eigen::Vector3d(rng.uniform(-1, 1), 1, 0).normalized()) *
+                                 loadQuat(w.floes.orientation, i);
+    storeQuat(w.floes.orientation, i, q);
+  }
+  w.floes.updateAabbs();
+  if (rigid) {
+    addTankWalls(w, {0.5, 0.5}, {side_m - 0.5, side_m - 0.5}, 5.0);
+    addBoxVessel(w, 1.0, 0.3 * side_m, {0.3 * side_m, 0.1 * side_m, 6.0});
+    RigidBody sheet;
+    sheet.name = "level";
+    sheet.role = BodyRole::LevelIce;
+    w.bodies.push_back(sheet);
+    LevelIce li;
+    li.body = w.bodies.size() - 1;
+    li.thickness_m = 0.5;
+    li.top_z_m = 0.05;
+    for (int k = 0; k < 5; ++k) {
+      const double x0 = 0.6 * side_m + 0.08 * side_m * k;
+      li.convex_pieces_m.push_back({{x0, 0.2 * side_m}, {x0 + 0.08 * side_m, 0.2 * side_m}, {x0 + 0.08 * side_m, 0.5 * side_m}, {x0, 0.5 * side_m}});
+    }
+    w.level_ice.push_back(li);
+    RigidBody dyn;
+    dyn.name = "drifting_box";
+    dyn.role = BodyRole::Other;
+    dyn.motion = MotionType::Dynamic;
+    dyn.position_m = {0.5 * side_m, 0.8 * side_m, 0};
+    dyn.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+    dyn.collision_pieces.push_back(makeBox({0, 0, 0}, {2, 1, 1}, "a"));
+    dyn.collision_pieces.push_back(makeBox({3, 0, 0}, {1, 1, 1}, "b"));
+    dyn.setMass(1000, {1, 1, 1});
+    dyn.updateAabb();
+    w.bodies.push_back(dyn);
+  }
+  return w;
+}
+
+void requireSortedUnique(const std::vector<BodyPair>& p) {
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    REQUIRE(p[k].a < p[k].b);
+    if (k > 0) REQUIRE(p[k - 1] < p[k]);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("broad-phase pairs equal the brute-force AABB oracle on random fields", "[collision][broad_phase]") {
+  for (int n : {1, 10, 300, 3000}) {
+    for (bool rigid : {false, true}) {
+      const World w = randomWorld(100 + static_cast<std::uint64_t>(n), n, 6.0 * std::sqrt(static_cast<double>(n)) + 10, rigid);
+      BroadPhase bp;
+      std::vector<BodyPair> pairs;
+      bp.findPairs(w, pairs);
+      INFO("n = " << n << " rigid = " << rigid);
+      requireSortedUnique(pairs);
+      const auto oracle = bruteForce(w);
+      CHECK(pairs.size() == oracle.size());
+      CHECK(pairs == oracle);
+      if (n >= 300) CHECK(bp.bigFloeCount() > 0);   // the giant floes were queried, not inserted
+    }
+  }
+}
+
+TEST_CASE("the sorted-cell table and the dense table give the same pairs", "[collision][broad_phase]") {
+  const World w = randomWorld(7, 2000, 250, true);
+  BroadPhase dense, sorted(BroadPhase::Options{4.0, true});
+  std::vector<BodyPair> a, b;
+  dense.findPairs(w, a);
+  sorted.findPairs(w, b);
+  CHECK(dense.usedDenseCells());
+  CHECK_FALSE(sorted.usedDenseCells());
+  CHECK(a == b);
+  CHECK(a == bruteForce(w));
+}
+
+TEST_CASE("a field spread far apart falls back to sorted cells and still matches the oracle", "[collision][broad_phase]") {
+  World w = randomWorld(8, 400, 100, false);
+  // Move a cluster 10 km away: the dense grid would need millions of empty cells.
+  for (std::int64_t i = 0; i < 50; ++i) w.floes.position_m(i, 0) += 1e4;
+  w.floes.updateAabbs();
+  BroadPhase bp;
+  std::vector<BodyPair> pairs;
+  bp.findPairs(w, pairs);
+  CHECK_FALSE(bp.usedDenseCells());
+  CHECK(pairs == bruteForce(w));
+}
+
+TEST_CASE("broad-phase pairs are identical at 1 and 2 threads and across buffer reuse", "[collision][broad_phase]") {
+  Runtime* rt = Runtime::instance();
+  REQUIRE(rt != nullptr);
+  const int threads = rt->threads();
+  World w = makeBenchmarkField(5000, 0.75, 2, 8, 1.0, 3);
+  addBoxVessel(w, 1.0, 5.0);
+  BroadPhase bp;
+  std::vector<BodyPair> one, two, again;
+  rt->setThreads(1);
+  bp.findPairs(w, one);
+  rt->setThreads(2);
+  bp.findPairs(w, two);
+  bp.findPairs(w, again);
+  rt->setThreads(threads);
+  CHECK(one == two);
+  CHECK(two == again);
+  CHECK(one == bruteForce(w));
+  // After the floes move, the reused buffers give the new oracle answer.
+  for (std::int64_t i = 0; i < w.floes.size(); ++i) w.floes.position_m(i, 0) += 0.5 * std::sin(static_cast<double>(i));
+  w.floes.updateAabbs();
+  bp.findPairs(w, again);
+  CHECK(again == bruteForce(w));
+}
