@@ -31,18 +31,9 @@ double maxOf(double a, double b) { return a > b ? a : b; }
 
 }  // namespace
 
-template <class Kernel>
-void ContactSolver::sweep(const Kernel& kernel) const {
-  for (int c = 0; c < colouring_.colours; ++c) {
-    const std::int64_t* order = colouring_.order.data() + colouring_.colour_offset[static_cast<std::size_t>(c)];
-    parallelFor("icetank::solver::colour", colouring_.colourSize(c), [&](Index k) { kernel(order[k]); });
-  }
-  for (std::int64_t m : colouring_.sequential) kernel(m);
-}
-
 void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::vector<PrismaticJoint>& joints,
                             const SolverSettings& settings, double dt_s) {
-  bodies_.gather(world);
+  bodies_.gather(world, dt_s);
   buildManifolds(contacts, rows_);
   const std::int64_t nm = rows_.manifolds;
   vessel_index_ = world.vessel >= 0 ? bodies_.indexOf(rigidHandle(static_cast<std::size_t>(world.vessel))) : -1;
@@ -101,6 +92,8 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   RowSettings rs;
   rs.dt_s = dt_s;
   rs.restitution_threshold_mps = settings.restitution_threshold_mps;
+  rs.stick_speed_mps = settings.stick_speed_mps;
+  rs.pyramid = settings.friction == SimulationSettings::Friction::Pyramid;
   prepareRows(world, bodies_, contacts, rows_, rs);
 
   joint_rows_.clear();

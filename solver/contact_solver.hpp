@@ -17,12 +17,12 @@
 //                  coloured like floes and averaged after every iteration (Tonge, Benevolenski & Voroshilov
 //                  2012), which keeps the vessel's rows parallel but converges like Jacobi for the vessel.
 //
-// Friction: the impulse that would stop the slip is kept when it lies inside the static cone mu_s p_n, else
-// the contact slides and the impulse is projected onto the kinetic cone mu_k p_n (the disk for Isotropic,
-// each tangent on its own for the paper's Pyramid). Stick and slip are thus decided per contact and
-// iteration from the cone itself, with no state carried between steps (see docs/solver.md).
+// Friction: isotropic Coulomb disk |p_t| <= mu p_n by default, the paper's two-direction pyramid as an option.
+// mu is mu_s for a contact that sticks (slow at the start of the step, before this step's loads, or whose
+// previous impulse ended strictly inside the static cone) and mu_k for one that slides (docs/solver.md).
 #include "collision/contacts.hpp"
 #include "io/scenario.hpp"
+#include "kernels/parallel.hpp"
 #include "solver/detail/contact_rows.hpp"
 #include "solver/detail/joint_rows.hpp"
 #include "solver/detail/solver_bodies.hpp"
@@ -45,6 +45,7 @@ struct SolverSettings {
   double split_impulse_beta0 = 0.8;    // beta_0 of Sec. 5.6
   int split_iterations = -1;           // split-impulse iterations; -1: `iterations`
   double restitution_threshold_mps = 0.05;   // slower approaches do not bounce
+  double stick_speed_mps = 1e-3;       // tangential speed at the start of the step below which mu_s applies
   bool persistent_colours = true;      // try each pair's colour of the previous step first
   bool compute_residual = true;        // evaluate SolverStats::residual_mps (one extra pass)
 };
@@ -107,6 +108,17 @@ class ContactSolver {
   const ContactBuffers* prepared_for_ = nullptr;
   std::int64_t prepared_count_ = -1;
 };
+
+// One sweep of `kernel(manifold)` in the schedule of the file comment: each colour in parallel, in colour
+// order, then the sequential part in order.
+template <class Kernel>
+void ContactSolver::sweep(const Kernel& kernel) const {
+  for (int c = 0; c < colouring_.colours; ++c) {
+    const std::int64_t* order = colouring_.order.data() + colouring_.colour_offset[static_cast<std::size_t>(c)];
+    parallelFor("icetank::solver::colour", colouring_.colourSize(c), [&](Index k) { kernel(order[k]); });
+  }
+  for (std::int64_t m : colouring_.sequential) kernel(m);
+}
 
 // Sec. 6.1 contact load channel: f_c = (p_n n + f1 t1 + f2 t2) / dt summed over the vessel's contacts, and
 // its torque about the vessel's centre of mass; the load ON the vessel [N], [N m]. Zero without a vessel.

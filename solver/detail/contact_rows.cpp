@@ -47,8 +47,7 @@ void buildManifolds(const ContactBuffers& contacts, ContactRows& rows) {
   growTo(rows.normal_mass_kg, n);
   growTo(rows.tangent_mass_kg, n);
   growTo(rows.axis_mass_kg, n);
-  growTo(rows.mu_static, n);
-  growTo(rows.mu_kinetic, n);
+  growTo(rows.mu, n);
   growTo(rows.target_vn_mps, n);
   growTo(rows.split_target_mps, n);
   growTo(rows.pseudo_impulse_Ns, n);
@@ -62,7 +61,9 @@ void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers&
   const auto nmass = rows.normal_mass_kg;
   const auto tmass = rows.tangent_mass_kg;
   const auto amass = rows.axis_mass_kg;
-  const auto mus = rows.mu_static, muk = rows.mu_kinetic;
+  const auto mu = rows.mu;
+  const auto pn = contacts.impulse_normal_Ns, pt1 = contacts.impulse_tangent1_Ns, pt2 = contacts.impulse_tangent2_Ns;
+  const auto dvl = bodies.dv_load_mps, dwl = bodies.dw_load_radps;
   const auto target = rows.target_vn_mps;
   const auto pa = contacts.point_a_m, pb = contacts.point_b_m;
   const auto nrm = contacts.normal, t1 = contacts.tangent1, t2 = contacts.tangent2;
@@ -74,6 +75,8 @@ void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers&
   ContactProperties props[3] = {world.contact[0], world.contact[1], world.contact[2]};
   const double dt = settings.dt_s;
   const double thr = settings.restitution_threshold_mps;
+  const double stick_speed = settings.stick_speed_mps;
+  const bool pyramid = settings.pyramid;
 
   parallelFor("icetank::solver::prepare_rows", rows.manifolds, [=](Index m) {
     const std::int64_t a = ba(m), b = bb(m);
@@ -84,8 +87,11 @@ void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers&
       const Eigen::Vector3d u2 = n.cross(u1);
       store3(t1, i, u1);
       store3(t2, i, u2);
-      const Eigen::Vector3d r_a = load3(pa, i) - load3(x, a);
-      const Eigen::Vector3d r_b = load3(pb, i) - load3(x, b);
+      // Both lever arms to the midpoint of the witness points (as Box2D's single anchor): the impulse pair
+      // then has no couple (p_b - p_a) x P, so angular momentum is conserved exactly even with friction.
+      const Eigen::Vector3d mid = 0.5 * (load3(pa, i) + load3(pb, i));
+      const Eigen::Vector3d r_a = mid - load3(x, a);
+      const Eigen::Vector3d r_b = mid - load3(x, b);
       store3(ra, i, r_a);
       store3(rb, i, r_b);
       const double lin = im(a) + im(b);
@@ -104,8 +110,13 @@ void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers&
       amass(i, 1) = k22 > 0 ? 1.0 / k22 : 0.0;
       assert(kind(i) < 3);
       const ContactProperties& cp = props[kind(i) < 3 ? kind(i) : 0];
-      mus(i) = cp.static_friction;
-      muk(i) = cp.kinetic_friction;
+      const Eigen::Vector3d vr0 = relativeVelocity(v, w, a, b, r_a, r_b) - relativeVelocity(dvl, dwl, a, b, r_a, r_b);
+      const Eigen::Vector3d vt0 = vr0 - n.dot(vr0) * n;
+      const double ratio = pn(i) > 0 ? (pyramid ? std::max(std::abs(pt1(i)), std::abs(pt2(i)))
+                                                : std::sqrt(pt1(i) * pt1(i) + pt2(i) * pt2(i))) / pn(i)
+                                     : -1.0;
+      mu(i) = sticks(vt0.norm(), stick_speed, ratio, cp.static_friction, cp.kinetic_friction) ? cp.static_friction
+                                                                                              : cp.kinetic_friction;
       // Target normal velocity: a separated (speculative) contact may close its gap within the step; a
       // touching one bounces with e when it approaches faster than the threshold, else comes to rest.
       const double vn0 = n.dot(relativeVelocity(v, w, a, b, r_a, r_b));

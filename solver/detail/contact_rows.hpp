@@ -12,6 +12,7 @@
 #include "collision/contacts.hpp"
 #include "solver/detail/solver_bodies.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 namespace icetank::solver_detail {
@@ -23,13 +24,12 @@ struct ContactRows {
   Buffer<std::int64_t> body_b{"solver.manifold.body_b", 0};
   Buffer<double> change_Ns{"solver.manifold.change_Ns", 0};             // largest |dp| of the last sweep
   // Per contact.
-  Vec3Buffer ra_m{"solver.row.ra_m", 0};       // witness point a - centre of mass a
+  Vec3Buffer ra_m{"solver.row.ra_m", 0};       // midpoint of the witness points - centre of mass a
   Vec3Buffer rb_m{"solver.row.rb_m", 0};
   Buffer<double> normal_mass_kg{"solver.row.normal_mass_kg", 0};
   Buffer<double> tangent_mass_kg{"solver.row.tangent_mass_kg", 0};    // 1 / lambda_max(K_t) (isotropic)
   Kokkos::View<double* [2]> axis_mass_kg{"solver.row.axis_mass_kg", 0};        // 1/K_11, 1/K_22 (pyramid)
-  Buffer<double> mu_static{"solver.row.mu_static", 0};
-  Buffer<double> mu_kinetic{"solver.row.mu_kinetic", 0};
+  Buffer<double> mu{"solver.row.mu", 0};      // friction coefficient of this step: mu_s sticking, mu_k sliding
   Buffer<double> target_vn_mps{"solver.row.target_vn_mps", 0};   // restitution or speculative approach
   Buffer<double> split_target_mps{"solver.row.split_target_mps", 0};   // beta/dt * depth, 0 when skipped
   Buffer<double> pseudo_impulse_Ns{"solver.row.pseudo_impulse_Ns", 0};  // split-impulse accumulator
@@ -47,7 +47,21 @@ void buildManifolds(const ContactBuffers& contacts, ContactRows& rows);
 struct RowSettings {
   double dt_s = 0.01;
   double restitution_threshold_mps = 0.05;   // below this approach speed no bounce (resting contacts)
+  double stick_speed_mps = 1e-3;             // tangential speed at the start of the step below which it sticks
+  bool pyramid = false;                      // friction model (for the "ended inside the cone" test)
 };
+
+// Static or kinetic friction for this step (Sec. 5.4 with mu_s != mu_k, which the paper did not have): a
+// contact sticks when its tangential relative speed at the start of the step (before this step's loads) is
+// below the stick speed, or when the previous solve left its friction impulse strictly inside the static
+// cone and not on the kinetic one (a sliding contact ends exactly on mu_k p_n, since friction is projected
+// after the normal row of the same iteration).
+inline bool sticks(double speed_at_start_mps, double stick_speed_mps, double ratio_prev, double mu_s, double mu_k) {
+  if (speed_at_start_mps < stick_speed_mps) return true;
+  if (!(ratio_prev >= 0)) return false;   // no previous impulse
+  const double tol = 1e-6;
+  return ratio_prev < mu_s * (1 - tol) && std::abs(ratio_prev - mu_k) > tol * mu_k;
+}
 void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers& contacts, ContactRows& rows,
                  const RowSettings& settings);
 

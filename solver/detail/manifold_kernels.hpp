@@ -19,7 +19,7 @@ struct SweepViews {
   Buffer<double> nmass;
   Buffer<double> tmass;
   Kokkos::View<double* [2]> amass;
-  Buffer<double> mus, muk, target, limit;
+  Buffer<double> mu, target, limit;
   Buffer<double> pn, pt1, pt2;     // accumulated impulses (ContactBuffers columns)
   Vec3Buffer v, w;                 // velocities being solved (real or pseudo)
   Buffer<double> im;
@@ -30,7 +30,7 @@ struct SweepViews {
              const Vec3Buffer& ang)
       : off(r.manifold_offset), ba(r.body_a), bb(r.body_b), change(r.change_Ns), ra(r.ra_m), rb(r.rb_m),
         n(c.normal), t1(c.tangent1), t2(c.tangent2), nmass(r.normal_mass_kg), tmass(r.tangent_mass_kg),
-        amass(r.axis_mass_kg), mus(r.mu_static), muk(r.mu_kinetic), target(r.target_vn_mps),
+        amass(r.axis_mass_kg), mu(r.mu), target(r.target_vn_mps),
         limit(c.impulse_limit_Ns), pn(c.impulse_normal_Ns), pt1(c.impulse_tangent1_Ns),
         pt2(c.impulse_tangent2_Ns), v(vel), w(ang), im(b.inv_mass_perkg), ii(b.inv_inertia_perkgm2),
         dyn(b.dynamic) {}
@@ -45,7 +45,7 @@ struct SweepViews {
 };
 
 // Warm start (Sec. 5.4, "the so-called warm-starting"): scale the previous impulses, bring them back into the
-// admissible set (0 <= p_n <= limit, tangential inside the static cone) and apply them.
+// admissible set (0 <= p_n <= limit, tangential inside this step's friction cone) and apply them.
 struct WarmStartKernel {
   SweepViews s;
   double factor;
@@ -55,7 +55,7 @@ struct WarmStartKernel {
       double p = std::min(std::max(factor * s.pn(i), 0.0), s.limit(i));
       if (!(p == p)) p = 0;   // NaN from 0 * inf never reaches the solve
       double q1 = factor * s.pt1(i), q2 = factor * s.pt2(i);
-      const double lim = s.mus(i) * p, mag = std::sqrt(q1 * q1 + q2 * q2);
+      const double lim = s.mu(i) * p, mag = std::sqrt(q1 * q1 + q2 * q2);
       if (mag > lim) {
         const double f = mag > 0 ? lim / mag : 0.0;
         q1 *= f;
@@ -69,9 +69,9 @@ struct WarmStartKernel {
   }
 };
 
-// One projected Gauss-Seidel iteration over a manifold. Friction law: the impulse that would make the
-// contact stick is accepted when it lies inside the static cone mu_s p_n; otherwise the contact slides and
-// the impulse is projected onto the kinetic cone mu_k p_n (disk for Isotropic, per tangent for Pyramid).
+// One projected Gauss-Seidel iteration over a manifold. Friction: the tangential impulse is projected onto
+// the cone mu p_n of this step (mu_s or mu_k, see sticks() in contact_rows.hpp): the disk for Isotropic,
+// each tangent on its own for Pyramid.
 struct VelocityKernel {
   SweepViews s;
   bool pyramid;
@@ -92,24 +92,24 @@ struct VelocityKernel {
       const Eigen::Vector3d vr = s.vrel(a, b, i);
       const double v1 = u1.dot(vr), v2 = u2.dot(vr);
       const double o1 = s.pt1(i), o2 = s.pt2(i);
-      const double stick = s.mus(i) * s.pn(i), slide = s.muk(i) * s.pn(i);
+      const double radius = s.mu(i) * s.pn(i);
       double q1, q2;
       if (!pyramid) {
         q1 = o1 - s.tmass(i) * v1;
         q2 = o2 - s.tmass(i) * v2;
         const double mag = std::sqrt(q1 * q1 + q2 * q2);
-        if (mag > stick && mag > 0) {
-          q1 *= slide / mag;
-          q2 *= slide / mag;
+        if (mag > radius) {
+          q1 *= radius / mag;
+          q2 *= radius / mag;
         }
       } else {
         // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
         q1 = o1 - s.amass(i, 0) * v1;
-        if (std::abs(q1) > stick) q1 = std::copysign(slide, q1);
+        q1 = std::min(std::max(q1, -radius), radius);
         s.apply(a, b, i, (q1 - o1) * u1);
         const double v2b = u2.dot(s.vrel(a, b, i));
         q2 = o2 - s.amass(i, 1) * v2b;
-        if (std::abs(q2) > stick) q2 = std::copysign(slide, q2);
+        q2 = std::min(std::max(q2, -radius), radius);
         s.apply(a, b, i, (q2 - o2) * u2);
         s.pt1(i) = q1;
         s.pt2(i) = q2;
@@ -127,7 +127,7 @@ struct VelocityKernel {
 
 // Largest complementarity violation of a manifold's rows at the current velocities [m/s] (docs/solver.md):
 // normal: p_n = 0 needs v_n >= target, 0 < p_n < limit needs v_n = target, p_n = limit needs v_n <= target;
-// friction: a sticking contact needs v_t = 0, a sliding one v_t opposite to its friction impulse.
+// friction: inside the cone v_t = 0, on its boundary v_t opposite to the friction impulse.
 struct ResidualKernel {
   SweepViews s;
   bool pyramid;
@@ -145,7 +145,7 @@ struct ResidualKernel {
       if (p > 0) {
         const double v1 = load3(s.t1, i).dot(vr), v2 = load3(s.t2, i).dot(vr);
         const double q1 = s.pt1(i), q2 = s.pt2(i);
-        const double slide = s.muk(i) * p, tol = 1e-9 * std::max(slide, 1e-300);
+        const double slide = s.mu(i) * p, tol = 1e-9 * std::max(slide, 1e-300);
         if (pyramid) {
           for (int k = 0; k < 2; ++k) {
             const double q = k == 0 ? q1 : q2, vt = k == 0 ? v1 : v2;

@@ -28,7 +28,7 @@ void storeWorldInertia(const S& s, std::int64_t i, const Eigen::Matrix3d& R, con
 
 }  // namespace
 
-void SolverBodies::gather(const World& world) {
+void SolverBodies::gather(const World& world, double dt_s) {
   floes = world.floes.size();
   rigid = static_cast<std::int64_t>(world.bodies.size());
   copies = 0;
@@ -39,6 +39,8 @@ void SolverBodies::gather(const World& world) {
   growTo(inv_mass_perkg, n);
   growTo(inv_inertia_perkgm2, n);
   growTo(dynamic, n);
+  growTo(dv_load_mps, n);
+  growTo(dw_load_radps, n);
 
   const FloeBuffers& f = world.floes;
   const auto fx = f.position_m, fv = f.velocity_mps, fw = f.angular_velocity_radps;
@@ -49,6 +51,8 @@ void SolverBodies::gather(const World& world) {
   const auto im = inv_mass_perkg;
   const auto ii = inv_inertia_perkgm2;
   const auto dyn = dynamic;
+  const auto ff = f.force_N, ft = f.torque_Nm;
+  const auto dvl = dv_load_mps, dwl = dw_load_radps;
   parallelFor("icetank::solver::gather_floes", floes, [=](Index i) {
     for (int c = 0; c < 3; ++c) {
       x(i, c) = fx(i, c);
@@ -58,6 +62,8 @@ void SolverBodies::gather(const World& world) {
     im(i) = fim(i);
     dyn(i) = fim(i) > 0 ? 1 : 0;
     storeWorldInertia(ii, i, loadQuat(fq, i).toRotationMatrix(), load3(fii, i));
+    store3(dvl, i, (dt_s * fim(i)) * load3(ff, i));
+    store3(dwl, i, dt_s * symMul(ii, i, load3(ft, i)));
   });
   for (std::int64_t j = 0; j < rigid; ++j) {
     const RigidBody& b = world.bodies[static_cast<std::size_t>(j)];
@@ -70,6 +76,8 @@ void SolverBodies::gather(const World& world) {
     dyn(i) = d ? 1 : 0;
     storeWorldInertia(ii, i, b.orientation.toRotationMatrix(),
                       d ? b.inv_inertia_body_perkgm2 : Eigen::Vector3d::Zero());
+    store3(dvl, i, (dt_s * im(i)) * b.force_N);
+    store3(dwl, i, dt_s * symMul(ii, i, b.torque_Nm));
   }
 }
 
@@ -82,12 +90,16 @@ void SolverBodies::makeCopies(std::int64_t of, std::int64_t k) {
   growTo(inv_mass_perkg, n);
   growTo(inv_inertia_perkgm2, n);
   growTo(dynamic, n);
+  growTo(dv_load_mps, n);
+  growTo(dw_load_radps, n);
   const double scale = static_cast<double>(k);
   for (std::int64_t c = floes + rigid; c < n; ++c) {
     for (int j = 0; j < 3; ++j) {
       x_m(c, j) = x_m(of, j);
       v_mps(c, j) = v_mps(of, j);
       w_radps(c, j) = w_radps(of, j);
+      dv_load_mps(c, j) = dv_load_mps(of, j);
+      dw_load_radps(c, j) = dw_load_radps(of, j);
     }
     inv_mass_perkg(c) = scale * inv_mass_perkg(of);
     for (int j = 0; j < 6; ++j) inv_inertia_perkgm2(c, j) = scale * inv_inertia_perkgm2(of, j);

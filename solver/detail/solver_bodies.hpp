@@ -24,6 +24,10 @@ struct SolverBodies {
   Buffer<double> inv_mass_perkg{"solver.body.inv_mass_perkg", 0};
   SymBuffer inv_inertia_perkgm2{"solver.body.inv_inertia_perkgm2", 0};   // world frame
   Buffer<std::uint8_t> dynamic{"solver.body.dynamic", 0};               // 1: takes impulses
+  // This step's external-load part of the velocities, dt f / m and dt I^-1 tau: the velocity at the start of
+  // the step is v - dv_load (friction's stick test, Sec. 5.4).
+  Vec3Buffer dv_load_mps{"solver.body.dv_load_mps", 0};
+  Vec3Buffer dw_load_radps{"solver.body.dw_load_radps", 0};
   std::int64_t floes = 0;    // floe count of the world at gather time
   std::int64_t rigid = 0;    // rigid body count
   std::int64_t copies = 0;   // mass-splitting copies of the vessel after the real bodies
@@ -35,8 +39,9 @@ struct SolverBodies {
   }
   std::int64_t copyIndex(std::int64_t k) const { return floes + rigid + k; }
 
-  // Copies pose, velocities and inverse mass properties of every body out of the world (floes in parallel).
-  void gather(const World& world);
+  // Copies pose, velocities and inverse mass properties of every body out of the world (floes in parallel);
+  // dt_s turns the accumulated loads (force_N, torque_Nm) into dv_load, dw_load.
+  void gather(const World& world, double dt_s);
   // Appends `k` copies of body `of` whose inverse mass and inertia are k times the body's (mass splitting,
   // Tonge et al. 2012): each copy carries 1/k of the mass, so averaging their velocities is exact.
   void makeCopies(std::int64_t of, std::int64_t k);

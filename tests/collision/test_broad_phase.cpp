@@ -168,6 +168,9 @@ TEST_CASE("broad-phase pairs equal the brute-force AABB oracle on random fields"
       CHECK(pairs.size() == oracle.size());
       CHECK(pairs == oracle);
       if (n >= 300) CHECK(bp.bigFloeCount() > 0);   // the giant floes were queried, not inserted
+      if (n >= 300) CHECK(pairs.size() > static_cast<std::size_t>(n) / 2);
+      const auto rigid_pairs = std::count_if(pairs.begin(), pairs.end(), [](const BodyPair& p) { return isRigid(p.b); });
+      if (rigid && n >= 300) CHECK(rigid_pairs > 10);
     }
   }
 }

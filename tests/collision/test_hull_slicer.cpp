@@ -102,7 +102,8 @@ TEST_CASE("a vertical n-gon cylinder cut by tilted planes gives its polygon area
     for (double z0 : {-3.0, 0.0, 1.0}) {
       const SlicePlane plane =
           SlicePlane::fromFrame(Eigen::Vector3d(0.1, -0.2, z0), Eigen::Quaterniond(Eigen::AngleAxisd(tilt, Eigen::Vector3d(1, 1, 0).normalized())));
-      const HullSection s = embreeSlice(slicer, Eigen::Vector3d::Zero(), kUpright, plane, SliceFootprint{{0, 0}, 0.5});
+      // The footprint (a floe's bounding circle) must reach the hull's side to find its loop.
+      const HullSection s = embreeSlice(slicer, Eigen::Vector3d::Zero(), kUpright, plane, SliceFootprint{{0, 0}, 3.0});
       REQUIRE(s.loopCount() == 1);
       CHECK(totalArea(s) == Approx(base / std::cos(tilt)).epsilon(1e-9));
     }
@@ -132,15 +133,19 @@ TEST_CASE("a cone (n-gon frustum) cut at height z gives the n-gon of radius r(z)
   }
 }
 
-TEST_CASE("a cut exactly through a ring of cone vertices gives exactly that ring", "[collision][slicing]") {
+TEST_CASE("a cut within 1e-8 m of a ring of vertices gives exactly that ring, merged points and all",
+          "[collision][slicing]") {
   const int n = 12;
   const HullSlicer slicer(share(test::makeFrustumMesh(n, 1.0, 2.0, -1.0, 1.0)));
-  for (double z : {-1.0 + 1e-9, 1.0 - 1e-9}) {   // within 1e-8 m of a ring: the ring itself, merged points
+  for (double z : {1.0 - 9e-9, 1.0, 1.0 + 9e-9}) {   // the top ring (and the deck) count as on the plane
     const HullSection s = bruteSlice(slicer, Eigen::Vector3d::Zero(), kUpright, SlicePlane::horizontal(z));
     REQUIRE(s.loopCount() == 1);
     CHECK(s.loopSize(0) == static_cast<std::uint32_t>(n));
-    CHECK(totalArea(s) == Approx(test::regularPolygonArea(n, z < 0 ? 1.0 : 2.0)).epsilon(1e-12));
+    CHECK(totalArea(s) == Approx(test::regularPolygonArea(n, 2.0)).epsilon(1e-12));
   }
+  // The bottom ring and cap lie in the plane: on-plane counts as above, so the plane touches without cutting.
+  for (double z : {-1.0 - 9e-9, -1.0, -1.0 + 9e-9})
+    CHECK(bruteSlice(slicer, Eigen::Vector3d::Zero(), kUpright, SlicePlane::horizontal(z)).loopCount() == 0);
 }
 
 TEST_CASE("a Wigley hull cut at a grid row gives that row's polygon; between rows it stays between them",

@@ -34,7 +34,7 @@ TEST_CASE("the edge stress ratio sigma h^2 / P follows the formula and the numer
   const double numerical[] = {4.987, 3.960, 2.949, 1.678};  // PHYSICS.md §1, numerical plate solution
   for (int i = 0; i < 4; ++i) {
     const double s = edgeStressThinPlate_Pa(p, 1.0, ratio[i] * l);   // P = 1 N, h = 1 m
-    CHECK(s == Approx(formula[i]).margin(5e-4));
+    CHECK(s == Approx(formula[i]).margin(6e-4));   // 1.655 is 1.65446 rounded up; the rest agree to 5e-4
     CHECK(s == Approx(numerical[i]).epsilon(0.015));
   }
 }

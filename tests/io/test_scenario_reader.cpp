@@ -201,3 +201,147 @@ TEST_CASE("overrides set elements and attributes before reading, creating missin
   CHECK_THAT(scenarioError("<scenario/>", {{"scene/ice/thickness_m", "thick"}}),
              Contains("not a number") && Contains("override"));
 }
+
+TEST_CASE("a typo in an element or attribute name is refused with the accepted names", "[io][scenario][errors]") {
+  CHECK_THAT(scenarioError(withScene("<ice><thicknes_m>1</thicknes_m></ice>")),
+             Contains("case.xml: /scenario/scene/ice/thicknes_m: unknown element") && Contains("thickness_m"));
+  CHECK_THAT(scenarioError("<scenario><simulaton/></scenario>"),
+             Contains("/scenario/simulaton") && Contains("simulation"));
+  CHECK_THAT(scenarioError(withScene("<fluid><current_mps x=\"1\" w=\"2\"/></fluid>")),
+             Contains("/scenario/scene/fluid/current_mps@w: unknown attribute") && Contains("x, y, z"));
+  CHECK_THAT(scenarioError(withScene("<tank><length_m unit=\"ft\">3</length_m></tank>")),
+             Contains("/scenario/scene/tank/length_m@unit"));
+  CHECK_THAT(scenarioError(withScene("<tank><length_m>3</length_m><length_m>4</length_m></tank>")),
+             Contains("given twice"));
+}
+
+TEST_CASE("non-numeric and out-of-range values are refused with the accepted range", "[io][scenario][errors]") {
+  CHECK_THAT(scenarioError("<scenario><simulation><time_step_s>0.01s</time_step_s></simulation></scenario>"),
+             Contains("/scenario/simulation/time_step_s") && Contains("'0.01s' is not a number") && Contains("> 0"));
+  CHECK_THAT(scenarioError("<scenario><simulation><time_step_s>0</time_step_s></simulation></scenario>"),
+             Contains("out of range") && Contains("> 0"));
+  CHECK_THAT(scenarioError(withScene("<ice><thickness_m>-0.5</thickness_m></ice>")),
+             Contains("/scenario/scene/ice/thickness_m") && Contains("-0.5 is out of range"));
+  CHECK_THAT(scenarioError(withScene("<ice_field kind=\"random\"><concentration>1.2</concentration></ice_field>")),
+             Contains("/scenario/scene/ice_field/concentration") && Contains("in [0, 1]"));
+  CHECK_THAT(scenarioError("<scenario><simulation><steps>12.5</steps></simulation></scenario>"),
+             Contains("/scenario/simulation/steps") && Contains("not an integer"));
+  CHECK_THAT(scenarioError("<scenario><simulation><friction>coulomb</friction></simulation></scenario>"),
+             Contains("/scenario/simulation/friction") && Contains("isotropic, pyramid"));
+  CHECK_THAT(scenarioError(withScene("<vessel><builtin_hull type=\"box\"/><initial_rpy_rad yaw=\"90\"/></vessel>")),
+             Contains("initial_rpy_rad@yaw") && Contains("in [-7, 7]"));
+  CHECK_THAT(scenarioError(withScene("<ice><thickness_m dist=\"normal\" mean=\"1\" std=\"0.2\"/></ice>")),
+             Contains("thickness_m@min") && Contains("required"));
+  CHECK_THAT(scenarioError(withScene("<ice><thickness_m dist=\"gamma\" mean=\"1\"/></ice>")),
+             Contains("thickness_m@dist") && Contains("lognormal"));
+  CHECK_THAT(scenarioError(withScene("<ice><thickness_m dist=\"uniform\" min=\"2\" max=\"1\"/></ice>")),
+             Contains("min > max"));
+  CHECK_THAT(scenarioError(withScene(
+                 "<vessel><builtin_hull type=\"box\"/><inertia_kgm2 xx=\"1\" yy=\"1\" zz=\"3\"/></vessel>")),
+             Contains("/scenario/scene/vessel/inertia_kgm2") && Contains("sum of the other two"));
+  CHECK_THAT(scenarioError("<scenario><output><channels>pose loads</channels></output></scenario>"),
+             Contains("/scenario/output/channels") && Contains("'loads' is not a channel"));
+}
+
+TEST_CASE("missing required values and combinations that cannot run are refused", "[io][scenario][errors]") {
+  CHECK_THAT(scenarioError(withScene(kVessel + "<simulation_type kind=\"towing\"/>")),
+             Contains("/scenario/scene/simulation_type/towing/speed_mps") && Contains("speed > 0"));
+  CHECK_THAT(scenarioError(withScene(kVessel + "<simulation_type kind=\"towing\"><towing><distance_m>3</distance_m>"
+                                               "</towing></simulation_type>")),
+             Contains("speed_mps: is required"));
+  CHECK_THAT(scenarioError(withScene(kVessel + "<simulation_type kind=\"dp\"><dp/></simulation_type>")),
+             Contains("/scenario/scene/simulation_type/dp") && Contains("at least one gain"));
+  CHECK_THAT(scenarioError(withScene("<simulation_type kind=\"dp\"/>")), Contains("needs a <vessel>"));
+  CHECK_THAT(scenarioError(withScene(kVessel + "<simulation_type kind=\"dp\"><towing><speed_mps>1</speed_mps>"
+                                               "</towing></simulation_type>")),
+             Contains("/scenario/scene/simulation_type/towing") && Contains("only read for kind=\"towing\""));
+  CHECK_THAT(scenarioError(withScene(kVessel + "<simulation_type/>")), Contains("@kind: is required"));
+  CHECK_THAT(scenarioError(withScene("<ice_field kind=\"random\"><d_min_m>2</d_min_m><d_max_m>1</d_max_m>"
+                                     "</ice_field>")),
+             Contains("/scenario/scene/ice_field/d_min_m") && Contains("d_min_m <= d_max_m"));
+  CHECK_THAT(scenarioError(withScene("<ice_field kind=\"grid\"><x_max_m>150</x_max_m></ice_field>")),
+             Contains("/scenario/scene/ice_field") && Contains("outside the tank"));
+  CHECK_THAT(scenarioError(withScene("<ice_field kind=\"file\"/>")), Contains("floe_file: is required"));
+  CHECK_THAT(scenarioError(withScene("<vessel><scale>2</scale></vessel>")),
+             Contains("/scenario/scene/vessel") && Contains("no hull"));
+  CHECK_THAT(scenarioError(withScene("<vessel><fluid_mesh>a.obj</fluid_mesh></vessel>")),
+             Contains("collision_mesh: is required"));
+  CHECK_THAT(scenarioError(withScene("<vessel><builtin_hull type=\"box\"/><fluid_mesh>a.obj</fluid_mesh></vessel>")),
+             Contains("either <builtin_hull>"));
+  CHECK_THAT(scenarioError(withScene("<vessel><builtin_hull type=\"tanker\"/></vessel>")),
+             Contains("builtin_hull@type") && Contains("wigley"));
+  CHECK_THAT(scenarioError(withScene("<vessel><builtin_hull type=\"box\" length_m=\"long\"/></vessel>")),
+             Contains("builtin_hull@length_m") && Contains("not a number"));
+  CHECK_THAT(scenarioError(withScene(kVessel + "<simulation_type kind=\"moored\"><mooring><line><model>catenary"
+                                               "</model></line></mooring></simulation_type>")),
+             Contains("mooring/line[1]") && Contains("catenary needs"));
+  CHECK_THAT(scenarioError(withScene("<contact><ice_ice><static_friction>0.1</static_friction><kinetic_friction>0.2"
+                                     "</kinetic_friction></ice_ice></contact>")),
+             Contains("/scenario/scene/contact/ice_ice/kinetic_friction") && Contains("<= static_friction"));
+  CHECK_THAT(scenarioError("<scenario><simulation><steps>10</steps><duration_s>1</duration_s></simulation>"
+                           "</scenario>"),
+             Contains("duration_s") && Contains("together with <steps>"));
+}
+
+TEST_CASE("a file that is not a scenario gives an InputError, never a crash", "[io][scenario][errors]") {
+  CHECK_THAT(scenarioError("<scenario><simulation>\n<steps>3</steps>\n</scenario>"),
+             Contains("case.xml: line 3") && Contains("not well-formed XML"));
+  CHECK_THAT(scenarioError("time_step_s = 0.01\n"), Contains("not well-formed XML"));
+  CHECK_THAT(scenarioError(""), Contains("empty"));
+  CHECK_THAT(scenarioError("  \n "), Contains("empty"));
+  CHECK_THAT(scenarioError("<simulation/>"), Contains("root element must be <scenario>"));
+  CHECK_THAT(scenarioError(std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), Contains("case.xml"));
+  CHECK_THAT(scenarioError(withScene("<ice>3</ice>")), Contains("/scenario/scene/ice") && Contains("holds text"));
+  try {
+    readScenarioFile(data("no_such_scenario.xml"));
+    FAIL("no exception");
+  } catch (const InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("no_such_scenario.xml") && Contains("cannot open"));
+  }
+}
+
+TEST_CASE("every element path documented in docs/scenario.md is read from one of the example scenarios",
+          "[io][scenario][docs]") {
+  // The examples together use every documented element; reading them succeeds (tested above), and an
+  // unknown element would have been refused, so documented == read.
+  std::vector<pugi::xml_document> docs(5);
+  const char* files[] = {"scenario_full.xml", "scenario_dp.xml", "scenario_moored.xml", "scenario_free.xml",
+                         "scenario_minimal.xml"};
+  for (int k = 0; k < 5; ++k) REQUIRE(docs[k].load_file(data(files[k]).c_str()));
+  std::ifstream in(std::string(ICETANK_SOURCE_DIR) + "/docs/scenario.md");
+  REQUIRE(in);
+  std::size_t documented = 0;
+  for (std::string line; std::getline(in, line);) {
+    // Table rows: | `/scenario/...` | unit | default | range | meaning |
+    if (line.rfind("| `/scenario", 0) != 0) continue;
+    const std::string path = line.substr(3, line.find('`', 3) - 3);
+    std::string xpath = path;
+    if (const auto at = xpath.find('@'); at != std::string::npos) xpath.replace(at, 1, "/@");
+    bool found = false;
+    for (auto& d : docs) found = found || d.select_node(xpath.c_str());
+    INFO(path);
+    CHECK(found);
+    ++documented;
+  }
+  CHECK(documented > 100);
+}
+
+TEST_CASE("the complete example in docs/scenario.md is the full test scenario", "[io][scenario][docs]") {
+  std::ifstream doc_in(std::string(ICETANK_SOURCE_DIR) + "/docs/scenario.md");
+  std::stringstream doc;
+  doc << doc_in.rdbuf();
+  std::ifstream full_in(data("scenario_full.xml"));
+  std::stringstream full;
+  full << full_in.rdbuf();
+  CHECK_THAT(doc.str(), Contains(full.str().substr(full.str().find("<scenario>"))));
+}
+
+TEST_CASE("mesh and floe-file paths are resolved against the scenario's directory and load from there",
+          "[io][scenario]") {
+  const Scenario s = readScenarioFile(data("scenario_meshes.xml"));
+  CHECK(s.scene.vessel.fluid_mesh_path == data("l_prism.obj"));
+  CHECK(s.scene.vessel.scale == 2);
+  const Scenario dp = readScenarioFile(data("scenario_dp.xml"));
+  std::ifstream floes(dp.scene.ice_field.floe_file_path);
+  CHECK(floes.good());
+}

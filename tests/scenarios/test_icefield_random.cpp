@@ -87,7 +87,7 @@ TEST_CASE("the paper's algorithm places non-overlapping floes strictly inside th
   for (auto shape : {IceFieldSpec::Shape::Rectangular, IceFieldSpec::Shape::Polygonal}) {
     const IceFieldSpec spec = paperSpec(shape, 0.5);
     const IceFieldResult r = generateIceField(spec, IceProperties{}, FluidProperties{}, smallTank());
-    REQUIRE(r.floes.size() > 50);
+    REQUIRE(r.floes.size() > 40);   // 12 m^2 of mostly largest-class floes (~0.25 m^2)
     CHECK(test::largestOverlap_m2(r.floes) == 0.0);
     CHECK(test::verticesOutside(r.floes, spec) == 0);
     CHECK(test::nonConvexCount(r.floes) == 0);

@@ -125,16 +125,19 @@ inline Eigen::Quaterniond rotated(const Eigen::Quaterniond& q, const Eigen::Vect
   return a > 0 ? (Eigen::Quaterniond(Eigen::AngleAxisd(a, w.normalized())) * q).normalized() : q;
 }
 
-// v += dt (g + f/m) for dynamic bodies (floe forces from force_N; rigid bodies from force_N, torque_Nm).
+// The pipeline's convention (kernels/external_loads.hpp, kernels/integrate.hpp): loads accumulate in
+// force_N / torque_Nm, gravity included, then v += dt f / m. `extra` loads are kept from the caller.
 inline void applyGravityAndLoads(World& w, double dt) {
   FloeBuffers& f = w.floes;
   for (std::int64_t i = 0; i < f.size(); ++i) {
     if (f.inv_mass_perkg(i) <= 0) continue;
-    store3(f.velocity_mps, i, load3(f.velocity_mps, i) + dt * (w.env.gravity_mps2 + f.inv_mass_perkg(i) * load3(f.force_N, i)));
+    store3(f.force_N, i, w.env.gravity_mps2 / f.inv_mass_perkg(i));
+    store3(f.velocity_mps, i, load3(f.velocity_mps, i) + dt * f.inv_mass_perkg(i) * load3(f.force_N, i));
   }
   for (RigidBody& b : w.bodies) {
     if (!b.isDynamic()) continue;
-    b.velocity_mps += dt * (w.env.gravity_mps2 + b.inv_mass_perkg * b.force_N);
+    const Eigen::Vector3d force = b.force_N + b.mass_kg * w.env.gravity_mps2;
+    b.velocity_mps += dt * b.inv_mass_perkg * force;
     b.angular_velocity_radps += dt * (b.invInertiaWorld() * b.torque_Nm);
   }
 }

@@ -1,0 +1,97 @@
+// Benchmark scenes: the floes are convex with 5-10 vertices, sizes within bounds, float at the prism
+// equilibrium, never overlap (checked with a plain 2D separating-line test), reach the requested
+// concentration, and the same seed gives the same field.
+#include <catch2/catch.hpp>
+
+#include "kernels/geometry/polygon.hpp"
+#include "scenarios/bench_scenes.hpp"
+
+#include <algorithm>
+
+using namespace icetank;
+
+namespace {
+// True when some edge of p or q is a separating line of the two convex CCW polygons (touching counts).
+bool separated2d(const Polygon2& p, const Polygon2& q) {
+  for (const Polygon2* a : {&p, &q}) {
+    const Polygon2& b = a == &p ? q : p;
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      const Eigen::Vector2d e = (*a)[(k + 1) % a->size()] - (*a)[k];
+      const Eigen::Vector2d n(e.y(), -e.x());
+      double bmin = 1e300;
+      for (const auto& v : b) bmin = std::min(bmin, n.dot(v - (*a)[k]));
+      if (bmin >= 0) return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+TEST_CASE("benchmark floes are convex, within size bounds, at equilibrium and never overlap", "[scenarios][bench_scenes]") {
+  const double h = 0.8;
+  const World w = makeBenchmarkField(1500, 0.6, 3, 12, h, 9);
+  REQUIRE(w.floes.size() == 1500);
+  std::vector<Polygon2> outlines;
+  for (std::int64_t i = 0; i < w.floes.size(); ++i) {
+    const Polygon2 o = w.floes.outlineWorld(i);
+    CHECK(o.size() >= 5);
+    CHECK(o.size() <= 10);
+    CHECK(isConvex(o));
+    CHECK(isCounterClockwise(o));
+    const double ext = std::max(w.floes.aabb_max_m(i, 0) - w.floes.aabb_min_m(i, 0), w.floes.aabb_max_m(i, 1) - w.floes.aabb_min_m(i, 1));
+    CHECK(ext <= 12 + 1e-9);
+    CHECK(ext >= 0.5 * 3);
+    // Archimedes for a prism: draft = h rho_i / rho_w, so the centre sits at h (0.5 - rho_i / rho_w).
+    CHECK(w.floes.position_m(i, 2) == Approx(h * (0.5 - 900.0 / 1025.0)).epsilon(1e-12));
+    outlines.push_back(o);
+  }
+  int close_pairs = 0;
+  for (std::size_t i = 0; i < outlines.size(); ++i)
+    for (std::size_t j = i + 1; j < outlines.size(); ++j) {
+      const std::int64_t a = static_cast<std::int64_t>(i), b = static_cast<std::int64_t>(j);
+      if (w.floes.aabb_min_m(a, 0) > w.floes.aabb_max_m(b, 0) || w.floes.aabb_min_m(b, 0) > w.floes.aabb_max_m(a, 0) ||
+          w.floes.aabb_min_m(a, 1) > w.floes.aabb_max_m(b, 1) || w.floes.aabb_min_m(b, 1) > w.floes.aabb_max_m(a, 1))
+        continue;
+      ++close_pairs;
+      CHECK(separated2d(outlines[i], outlines[j]));
+    }
+  CHECK(close_pairs > 0);
+}
+
+TEST_CASE("benchmark fields reach the requested concentration", "[scenarios][bench_scenes]") {
+  for (double c : {0.3, 0.5, 0.7}) {
+    const World w = makeBenchmarkField(4000, c, 5, 20, 1.0, 4);
+    CHECK(floeConcentration(w) == Approx(c).epsilon(0.05));
+  }
+}
+
+TEST_CASE("benchmark fields have four walls around them, a berth and a box vessel on request", "[scenarios][bench_scenes]") {
+  World w = makeBenchmarkField(500, 0.7, 5, 20, 1.0, 2);
+  REQUIRE(w.bodies.size() == 4);
+  double fx_min = 1e300;
+  for (std::int64_t i = 0; i < w.floes.size(); ++i) fx_min = std::min(fx_min, w.floes.aabb_min_m(i, 0));
+  CHECK(w.bodies[0].aabb_max_m.x() == Approx(fx_min - kVesselBerth_m).margin(1e-9));
+  for (const RigidBody& b : w.bodies) CHECK(b.role == BodyRole::Wall);
+  const std::size_t v = addBoxVessel(w, 1.0, 2.0);
+  CHECK(w.vessel == static_cast<int>(v));
+  const RigidBody& hull = w.bodies[v];
+  CHECK(hull.aabb_max_m.x() == Approx(fx_min + 2.0).margin(1e-9));
+  CHECK((hull.aabb_max_m - hull.aabb_min_m - Eigen::Vector3d(100, 20, 10)).norm() < 1e-9);
+  CHECK(hull.velocity_mps.x() == 1.0);
+  CHECK(hull.aabb_min_m.x() > w.bodies[0].aabb_max_m.x());   // inside the tank
+}
+
+TEST_CASE("the same seed gives the same benchmark field and another seed a different one", "[scenarios][bench_scenes]") {
+  const auto a = makeBenchmarkFloes(300, 0.75, 5, 20, 1.0, 1);
+  const auto b = makeBenchmarkFloes(300, 0.75, 5, 20, 1.0, 1);
+  const auto c = makeBenchmarkFloes(300, 0.75, 5, 20, 1.0, 2);
+  REQUIRE(a.size() == b.size());
+  bool all_same = true, any_diff = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    all_same = all_same && a[i].outline_world_m == b[i].outline_world_m;
+    any_diff = any_diff || a[i].outline_world_m != c[i].outline_world_m;
+  }
+  CHECK(all_same);
+  CHECK(any_diff);
+  CHECK_THROWS_AS(makeBenchmarkFloes(10, 1.5, 5, 20, 1.0, 1), std::invalid_argument);
+}
