@@ -4,7 +4,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(_icetank_targets icetank_options icetank_warnings icetank_kokkos icetank_hdf5
-    icetank_kernels icetank_collision icetank_solver icetank_fracture icetank_io icetank_scenarios icetank_library)
+    icetank_kernels icetank_collision icetank_solver icetank_fracture icetank_io icetank_scenarios icetank_bench_scenes icetank_library)
 install(TARGETS ${_icetank_targets} EXPORT icetankTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,6 +1,7 @@
 #include "collision/hull_slicer.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -218,6 +219,7 @@ void HullSlicer::walkLoops(const PlaneInBody& p, const Eigen::Quaterniond& q, Hu
       raw.normals.push_back(face_normals_[f]);
       raw.triangles.push_back(f);
       const std::int64_t exit = exitEdge(f);
+      assert(exit >= 0 && "a triangle entered through a crossing edge has a second one (closed, oriented mesh)");
       const TriangleMesh::Edge& ed = m.edges[static_cast<std::size_t>(exit)];
       f = static_cast<std::uint32_t>(ed.face0 == static_cast<std::int32_t>(f) ? ed.face1 : ed.face0);
       entry = exit;

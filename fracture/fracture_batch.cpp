@@ -94,8 +94,9 @@ Candidate evaluate(const World& world, const CrushingPatch& patch, std::int64_t 
     load.load_point_m = moved.head<2>();
     c.key = parent.id;
   }
-  const std::size_t mat = std::min<std::size_t>(parent.material, world.ice_materials.size() - 1);
-  const IceMaterial& material = world.ice_materials[mat];
+  // A material index past the table (or an empty table) falls back to the defaults rather than crashing.
+  const IceMaterial material = parent.material < world.ice_materials.size() ? world.ice_materials[parent.material]
+                                                                              : IceMaterial{};
   if (is_sheet) parent.density_kgpm3 = material.density_kgpm3;
   const PlateProperties plate = plateProperties(parent.thickness_m, material.youngs_modulus_Pa, material.poisson_ratio,
                                                 world.env.water_density_kgpm3, world.env.gravity_mps2.norm());

@@ -133,12 +133,12 @@ FluidLoad computeMeshFluidLoad(const TriangleMesh& mesh, const FluidBodyState& s
   detail::SubmergedSums sums;
   const auto& V = mesh.vertices_m;
   for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d cross = (V[t[1]] - V[t[0]]).cross(V[t[2]] - V[t[0]]);
-    const double len = cross.norm();
-    if (!(len > 0.0)) continue;   // degenerate triangle: no area, no contribution
     const double h[3] = {b.com_height_m + b.up_body.dot(V[t[0]]), b.com_height_m + b.up_body.dot(V[t[1]]),
                          b.com_height_m + b.up_body.dot(V[t[2]])};
     if (h[0] > 0.0 && h[1] > 0.0 && h[2] > 0.0) continue;   // dry
+    const Eigen::Vector3d cross = (V[t[1]] - V[t[0]]).cross(V[t[2]] - V[t[0]]);
+    const double len = cross.norm();
+    if (!(len > 0.0)) continue;   // degenerate triangle: no area, no contribution
     const auto face = detail::clipFaceBelowWater(
         3, cross / len, [&](int k) { return V[t[k]]; }, [&](int k) { return h[k]; });
     sums.addFace(face, b.apex_body_m, b.flow_dir_body);

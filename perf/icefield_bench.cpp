@@ -5,12 +5,13 @@
 //   dense_1e5                ~10^5 floes of 5-25 m at 85 %, at 1 thread and at N threads (speed-up ratio)
 //   dense_1e6                ~10^6 floes (only with --large)
 // Usage: icefield_bench [--threads N] [--large] [--only CASE]
-// Output: one machine-readable line per case.
+// Output: one machine-readable line per case; ms is wall time, cpu_ms the CPU time of all threads.
 #include "io/scenario.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -31,6 +32,13 @@ std::uint64_t digest(const std::vector<FloeSpec>& floes) {
         h = (h ^ b) * 1099511628211ull;
       }
   return h;
+}
+
+// CPU time of all threads of the process [s]: on a shared machine the wall time also counts waiting.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 IceFieldSpec fig15(IceFieldSpec::Shape shape) {
@@ -65,12 +73,14 @@ double runCase(const char* name, const IceFieldSpec& spec, int threads, double p
   tank.length_m = spec.x_max_m + 10;
   tank.width_m = 2 * std::max(std::abs(spec.y_min_m), std::abs(spec.y_max_m)) + 2;
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = processCpuSeconds();
   const IceFieldResult r = generateIceField(spec, IceProperties{}, FluidProperties{}, tank);
+  const double cpu = processCpuSeconds() - cpu0;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("stage=icefield case=%s kind=%s floes=%lld threads=%d target=%.3f concentration=%.4f ms=%.1f "
-              "floes_per_s=%.3g",
+              "cpu_ms=%.1f floes_per_s=%.3g",
               name, iceFieldKindName(spec.kind), static_cast<long long>(r.floes.size()), threads, spec.concentration,
-              r.stats.achieved_concentration, 1e3 * s, r.floes.size() / s);
+              r.stats.achieved_concentration, 1e3 * s, 1e3 * cpu, r.floes.size() / s);
   if (paper_s > 0) std::printf(" paper_s=%.2f speedup_vs_paper=%.1f", paper_s, paper_s / s);
   std::printf(" hash=0x%016llx\n", static_cast<unsigned long long>(digest(r.floes)));
   std::fflush(stdout);

@@ -2,6 +2,10 @@
 # from a scenario and steps it. Each concept appends its sources below.
 set(ICETANK_SCENARIO_XML
   ${CMAKE_CURRENT_SOURCE_DIR}/xml/default.xml
+  ${CMAKE_CURRENT_SOURCE_DIR}/xml/dp_fullscale.xml
+  ${CMAKE_CURRENT_SOURCE_DIR}/xml/moored_cone.xml
+  ${CMAKE_CURRENT_SOURCE_DIR}/xml/level_icebreaker.xml
+  ${CMAKE_CURRENT_SOURCE_DIR}/xml/field_100k.xml
 )
 set(_embed ${PROJECT_BINARY_DIR}/generated/icetank_builtin_scenarios.inc)
 add_custom_command(OUTPUT ${_embed}
@@ -14,6 +18,8 @@ add_library(icetank_scenarios STATIC
   ${_embed}
   vessel_control/dp_controller.cpp
   vessel_control/mooring.cpp
+  scene_builder.cpp
+  simulation.cpp
 )
 target_link_libraries(icetank_scenarios PUBLIC icetank_io icetank_fracture CGAL::CGAL PRIVATE icetank_warnings)
 # Parametric hull meshes (fluid mesh + convex collision pieces).

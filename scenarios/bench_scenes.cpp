@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 namespace icetank {
@@ -16,18 +15,26 @@ namespace {
 constexpr double kIceDensity_kgpm3 = 900.0;
 constexpr double kWaterDensity_kgpm3 = 1025.0;
 
-// A convex polygon with k vertices on the boundary of the square of side s centred at the origin, at
-// jittered angles: points of a convex curve taken in angular order are in convex position.
-Polygon2 squarePolygon(double s, CounterRng& rng) {
-  const int k = rng.integer(5, 10);
-  const double phase = rng.uniform(0.0, 2.0 * M_PI);
+// A convex polygon with 5-10 vertices inside the convex quadrilateral q (CCW): c of its corners (1..4) are
+// chamfered, r of the chamfers (0..2) are rounded by a middle point pushed towards the corner. A point in
+// the triangle of a chord and its corner keeps the outline convex.
+Polygon2 chamferedQuad(const Eigen::Vector2d q[4], CounterRng& rng) {
+  const int m = rng.integer(5, 10);
+  const int c = std::min(4, m - 4), r = m - 4 - c;
+  const int first = rng.integer(0, 3);
   Polygon2 p;
-  p.reserve(static_cast<std::size_t>(k));
-  for (int j = 0; j < k; ++j) {
-    const double t = phase + 2.0 * M_PI * (j + 0.5 + 0.6 * (rng.uniform() - 0.5)) / k;
-    const double c = std::cos(t), sn = std::sin(t);
-    const double r = 0.5 * s / std::max(std::abs(c), std::abs(sn));
-    p.emplace_back(r * c, r * sn);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d& v = q[k];
+    const int slot = (k - first + 4) % 4;   // which corners get chamfers, from a random first one
+    if (slot >= c) {
+      p.push_back(v);
+      continue;
+    }
+    const double t = rng.uniform(0.15, 0.35);
+    const Eigen::Vector2d a = v + t * (q[(k + 3) % 4] - v), b = v + t * (q[(k + 1) % 4] - v);
+    p.push_back(a);
+    if (slot < r) p.push_back(0.5 * (a + b) + 0.4 * (v - 0.5 * (a + b)));
+    p.push_back(b);
   }
   return p;
 }
@@ -52,58 +59,38 @@ std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentrat
   if (n_floes < 0 || !(concentration > 0 && concentration <= 1) || !(floe_min_m > 0) ||
       !(floe_max_m >= floe_min_m) || !(thickness_m > 0))
     throw std::invalid_argument("makeBenchmarkFloes: need n >= 0, 0 < concentration <= 1, 0 < d_min <= d_max, h > 0");
-  const auto n = static_cast<std::size_t>(n_floes);
-  std::vector<double> d(n);
-  std::vector<Polygon2> shape(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    CounterRng rng(seed, RandomStream::IceField, 0, i);
-    d[i] = rng.uniform(floe_min_m, floe_max_m);
-    shape[i] = squarePolygon(d[i], rng);
+  // A tensor grid with column widths and row heights uniform in [d_min, d_max]; its nodes are jittered by up
+  // to 0.2 d_min (cells stay convex), each cell holds one chamfered quadrilateral shrunk about its centroid
+  // until floe area / cell area is the concentration. Shrunk cells stay inside their own cells: no overlaps.
+  const auto cols = static_cast<std::int64_t>(std::ceil(std::sqrt(static_cast<double>(std::max<std::int64_t>(n_floes, 1)))));
+  const std::int64_t rows = (n_floes + cols - 1) / cols;
+  std::vector<double> xs(static_cast<std::size_t>(cols) + 1, 0.0), ys(static_cast<std::size_t>(rows) + 1, 0.0);
+  for (std::int64_t i = 0; i < cols; ++i) {
+    CounterRng rng(seed, RandomStream::IceField, 0, static_cast<std::uint64_t>(i));
+    xs[static_cast<std::size_t>(i) + 1] = xs[static_cast<std::size_t>(i)] + rng.uniform(floe_min_m, floe_max_m);
   }
-  // Shelf packing of the boxes, largest first, in rows of width sqrt(total box area).
-  const double gap = 0.02 * floe_min_m;
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] != d[b] ? d[a] > d[b] : a < b; });
-  double box_area = 0, ice_area = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    box_area += (d[i] + gap) * (d[i] + gap);
-    ice_area += signedArea(shape[i]);
+  for (std::int64_t j = 0; j < rows; ++j) {
+    CounterRng rng(seed, RandomStream::IceField, 1, static_cast<std::uint64_t>(j));
+    ys[static_cast<std::size_t>(j) + 1] = ys[static_cast<std::size_t>(j)] + rng.uniform(floe_min_m, floe_max_m);
   }
-  const double width = std::sqrt(box_area);
-  std::vector<Eigen::Vector2d> center(n);
-  std::vector<double> slack_y(n);
-  double x = 0, y = 0, row_h = 0, used_w = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = order[k];
-    const double b = d[i] + gap;
-    if (x > 0 && x + b > width) {
-      y += row_h;
-      x = 0;
-      row_h = 0;
-    }
-    if (x == 0) row_h = b;
-    center[i] = {x + 0.5 * b, y + 0.5 * b};
-    slack_y[i] = row_h - b;
-    x += b;
-    used_w = std::max(used_w, x);
-  }
-  const double height = y + row_h;
-  const double packed = n > 0 ? ice_area / (used_w * height) : concentration;
-  // Spread the boxes about the origin until the concentration is the requested one, then jitter each floe
-  // inside the free space this opens around its box (the jittered grid).
-  const double spread = packed > concentration ? std::sqrt(packed / concentration) : 1.0;
-  std::vector<FloeSpec> specs(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    CounterRng rng(seed, RandomStream::IceField, 1, i);
-    const double b = d[i] + gap;
-    const double free_xy = 0.45 * (spread - 1.0) * b;
-    Eigen::Vector2d c = spread * center[i];
-    c.x() += rng.uniform(-free_xy, free_xy);
-    c.y() += rng.uniform(-free_xy, free_xy + spread * slack_y[i]);
-    FloeSpec& s = specs[i];
-    s.outline_world_m.reserve(shape[i].size());
-    for (const auto& v : shape[i]) s.outline_world_m.push_back(v + c);
+  const double jitter = 0.2 * floe_min_m;
+  const auto node = [&](std::int64_t i, std::int64_t j) {
+    CounterRng rng(seed, RandomStream::IceField, 2, static_cast<std::uint64_t>(j * (cols + 1) + i));
+    return Eigen::Vector2d(xs[static_cast<std::size_t>(i)] + rng.uniform(-jitter, jitter),
+                           ys[static_cast<std::size_t>(j)] + rng.uniform(-jitter, jitter));
+  };
+  std::vector<FloeSpec> specs(static_cast<std::size_t>(n_floes));
+  for (std::int64_t k = 0; k < n_floes; ++k) {
+    const std::int64_t i = k % cols, j = k / cols;
+    const Eigen::Vector2d quad[4] = {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
+    CounterRng rng(seed, RandomStream::IceField, 3, static_cast<std::uint64_t>(k));
+    Polygon2 poly = chamferedQuad(quad, rng);
+    const double cell_area = signedArea(Polygon2(quad, quad + 4));
+    const double f = std::min(0.98, std::sqrt(concentration * cell_area / signedArea(poly)));
+    const Eigen::Vector2d c = centroid(poly);
+    FloeSpec& s = specs[static_cast<std::size_t>(k)];
+    s.outline_world_m.reserve(poly.size());
+    for (const auto& v : poly) s.outline_world_m.push_back(c + f * (v - c));
     s.thickness_m = thickness_m;
     s.density_kgpm3 = kIceDensity_kgpm3;
     s.center_z_m = thickness_m * (0.5 - kIceDensity_kgpm3 / kWaterDensity_kgpm3);

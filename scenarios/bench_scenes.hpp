@@ -11,10 +11,11 @@
 
 namespace icetank {
 
-// Convex floes with 5-10 vertices, sizes d uniform in [floe_min_m, floe_max_m], shelf-packed in rows and
-// spread on a jittered grid to the requested area concentration (the packing reaches about 0.8; a higher
-// request gives the packing's own concentration). No two floes overlap. Centre height h (0.5 - rho_i/rho_w),
-// the equilibrium of a free-floating prism. Deterministic in `seed` (CounterRng, stream IceField).
+// Convex floes with 5-10 vertices on a jittered tensor grid whose column widths and row heights are uniform
+// in [floe_min_m, floe_max_m]; each is a chamfered grid cell shrunk to the requested area concentration
+// (concentrations above ~0.8 are capped by a 2 % gap). No two floes overlap. Centre height
+// h (0.5 - rho_i/rho_w), the equilibrium of a free-floating prism. Deterministic in `seed` (CounterRng,
+// stream IceField).
 std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentration, double floe_min_m,
                                          double floe_max_m, double thickness_m, std::uint64_t seed);
 

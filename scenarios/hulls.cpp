@@ -184,7 +184,12 @@ ConvexPolyhedron hullOf(const std::vector<Vec3>& points, const std::string& name
     for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) tri.push_back(index_of[static_cast<std::uint32_t>(v.idx())]);
     if (tri.size() != 3) continue;
     const Vec3 c = (verts[tri[1]] - verts[tri[0]]).cross(verts[tri[2]] - verts[tri[0]]);
-    if (!(c.norm() > 0)) continue;
+    // Slivers through (nearly) collinear input points, e.g. a waterline vertex on a wall's straight
+    // generatrix: their double-precision normal is meaningless and their area nil, so they are dropped; the
+    // neighbouring facets still hold their vertices.
+    const double longest = std::max({(verts[tri[1]] - verts[tri[0]]).squaredNorm(), (verts[tri[2]] - verts[tri[1]]).squaredNorm(),
+                                     (verts[tri[0]] - verts[tri[2]]).squaredNorm()});
+    if (!(c.norm() > 1e-9 * longest)) continue;
     const Vec3 n = c.normalized();
     const double d = n.dot(verts[tri[0]]);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
@@ -223,7 +228,13 @@ ConvexPolyhedron hullOf(const std::vector<Vec3>& points, const std::string& name
       }
       i = remap[i];
     }
-  return makeConvexPolyhedron(std::move(used), faces, name);
+  ConvexPolyhedron piece = makeConvexPolyhedron(std::move(used), faces, name);
+  // Convex by construction; verify it in double precision as the narrow phase will see it.
+  for (std::size_t f = 0; f < piece.face_normals.size(); ++f)
+    for (const Vec3& v : piece.vertices_m)
+      if (piece.face_normals[f].dot(v) > piece.face_offsets_m[f] + 1e-9 * std::max(1.0, scale))
+        throw std::logic_error("convexSlices: piece '" + name + "' is not convex in double precision");
+  return piece;
 }
 
 }  // namespace

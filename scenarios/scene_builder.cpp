@@ -7,7 +7,7 @@
 #include "kernels/mass_properties.hpp"
 #include "kernels/math/orientation.hpp"
 #include "scenarios/hulls.hpp"
-#include "scenarios/icefield/generators.hpp"
+#include "scenarios/icefield/ice_field.hpp"
 
 #include <cmath>
 #include <memory>
@@ -17,36 +17,13 @@ namespace icetank {
 
 namespace {
 
-// The builtin hull's parameter `key`, or `fallback`.
-double param(const VesselSpec& v, const std::string& key, double fallback) {
-  for (const auto& [k, val] : v.builtin_parameters)
-    if (k == key) return val;
-  return fallback;
-}
-
+// A built-in hull at the scenario's scale: lengths (parameters ending in _m) scale with lambda, angles and
+// counts do not.
 HullMeshes builtinHull(const VesselSpec& v, const std::string& file) {
-  const double s = v.scale;
-  const std::string& type = v.builtin_hull;
-  if (type == "box")
-    return makeBoxHull(s * param(v, "length_m", 100), s * param(v, "beam_m", 20), s * param(v, "draft_m", 8),
-                       s * param(v, "depth_m", 14));
-  if (type == "ship")
-    return makeShipHull(s * param(v, "length_m", 100), s * param(v, "beam_m", 20), s * param(v, "draft_m", 8),
-                        s * param(v, "depth_m", 14), param(v, "stem_angle_deg", 30),
-                        param(v, "waterline_entrance_half_angle_deg", 35));
-  if (type == "wigley")
-    return makeWigleyHull(s * param(v, "length_m", 100), s * param(v, "beam_m", 10), s * param(v, "draft_m", 6.25),
-                          s * param(v, "depth_m", 10), static_cast<int>(param(v, "n_x", 40)),
-                          static_cast<int>(param(v, "n_z", 12)));
-  if (type == "cylinder")
-    return makeCylinderHull(s * param(v, "radius_m", 10), s * param(v, "draft_m", 8), s * param(v, "depth_m", 14),
-                            static_cast<int>(param(v, "n_segments", 32)));
-  if (type == "cone")
-    return makeConeHull(s * param(v, "waterline_radius_m", 30), param(v, "cone_angle_deg", 45),
-                        s * param(v, "draft_m", 10), s * param(v, "depth_m", 20),
-                        static_cast<int>(param(v, "n_segments", 32)));
-  throw InputError(file, "/scenario/scene/vessel/builtin_hull",
-                   "unknown hull '" + type + "'; expected box, ship, wigley, cylinder or cone");
+  std::vector<std::pair<std::string, double>> params = v.builtin_parameters;
+  for (auto& [k, val] : params)
+    if (k.size() > 2 && k.compare(k.size() - 2, 2, "_m") == 0) val *= v.scale;
+  return makeHullByName(v.builtin_hull, params, file);
 }
 
 // Submerged volume of `mesh` (body frame) at a pose, through the fluid-load kernel with the body at rest.
@@ -208,7 +185,7 @@ World buildWorld(const Scenario& sc, SceneInfo& info) {
   }
 
   if (s.ice_field.kind != IceFieldSpec::Kind::None) {
-    IceFieldResult field = generateIceField(s.ice_field, s.ice, s.fluid, s.tank);
+    IceFieldResult field = generateIceField(s.ice_field, s.ice, s.fluid, s.tank, sc.source_path);
     for (FloeSpec& f : field.floes) {
       if (f.velocity_mps.isZero()) f.velocity_mps = s.fluid.ice_initial_velocity_mps;
     }

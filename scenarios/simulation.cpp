@@ -3,7 +3,7 @@
 #include "collision/broad_phase.hpp"
 #include "collision/contact_cache.hpp"
 #include "collision/narrow_phase.hpp"
-#include "fracture/fracture_batch.hpp"
+#include "fracture/fracture.hpp"
 #include "io/result_writer.hpp"
 #include "kernels/external_loads.hpp"
 #include "kernels/integrate.hpp"
@@ -13,6 +13,7 @@
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
 #include "solver/contact_solver.hpp"
+#include "solver/prismatic_joint.hpp"
 #include "solver/crushing_constraint.hpp"
 #include "solver/energy.hpp"
 
@@ -65,7 +66,8 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
   if (RigidBody* vessel = w.vesselBody()) {
     if (vessel->fluid_mesh && scenario_.scene.ice.breakable) s.crushing = std::make_unique<CrushingConstraint>(*vessel);
     if (type.kind == SimulationType::Kind::Towing && w.carriage >= 0)
-      s.joints.push_back(makePrismaticJoint(w, w.vessel, w.carriage, info_.joint_point_m));
+      s.joints.push_back(makePrismaticJoint(w, rigidHandle(static_cast<std::size_t>(w.carriage)),
+                                            rigidHandle(static_cast<std::size_t>(w.vessel)), info_.joint_point_m));
     if (type.kind == SimulationType::Kind::Dp) controller_ = std::make_shared<DpController>(type.dp);
     if (!type.mooring.empty()) s.mooring.emplace(type.mooring, vessel->position_m, vessel->orientation);
   }
@@ -192,8 +194,7 @@ void Simulation::step() {
   s.broad.findPairs(w, s.pairs);
   auto t2 = Clock::now();
   stage[kBroad] = seconds(t1, t2);
-  s.narrow.computeContacts(w, s.pairs, s.contacts);
-  s.cache.warmStart(w, s.contacts);
+  s.narrow.computeContacts(w, s.pairs, s.contacts, &s.cache);
   auto t3 = Clock::now();
   stage[kNarrow] = seconds(t2, t3);
 
@@ -211,8 +212,7 @@ void Simulation::step() {
 
   // 5. Position update and split-impulse correction (Sec. 5.6).
   integratePositions(w, dt);
-  s.solver.correctPositions(w, s.contacts, s.solver_settings, dt);
-  for (PrismaticJoint& j : s.joints) projectJoint(w, j);
+  s.solver.correctPositions(w, s.contacts, s.joints, s.solver_settings, dt);
   s.cache.store(w, s.contacts);
   w.time_s += dt;
   w.step += 1;
@@ -225,7 +225,7 @@ void Simulation::step() {
   record_.contacts = s.contacts.size();
   record_.patches = static_cast<std::int64_t>(s.patches.patches.size());
   record_.solver_iterations = stats.iterations;
-  record_.solver_residual = stats.residual;
+  record_.solver_residual = stats.residual_mps;
   recordVesselChannels();
 
   // 6. Fracture as one deferred batch (Sec. 5.5).
@@ -279,7 +279,7 @@ void Simulation::recordVesselChannels() {
     record_.joint_force_N = j.reaction_force_N;
     record_.hull_torque_Nm = j.reaction_torque_Nm;   // about the centre of mass (hull-load convention)
     // Carriage-joint convention of Sec. 6.1: tau_joint + (r_CoM - r_joint) x f_joint.
-    record_.joint_torque_Nm = j.reaction_torque_Nm + (vessel->position_m - jointWorldPoint(w, j)).cross(j.reaction_force_N);
+    record_.joint_torque_Nm = jointChannelTorque(j, w);
   }
   record_.position_m = vessel->position_m;
   record_.rpy_rad = rollPitchYaw(vessel->orientation);

@@ -37,8 +37,10 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   buildManifolds(contacts, rows_);
   const std::int64_t nm = rows_.manifolds;
   vessel_index_ = world.vessel >= 0 ? bodies_.indexOf(rigidHandle(static_cast<std::size_t>(world.vessel))) : -1;
-  const bool split = settings.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting &&
-                     vessel_index_ >= 0 && bodies_.dynamic(vessel_index_);
+  // Only a dynamic vessel needs either treatment: a kinematic one takes no impulses and so does not count.
+  const bool vessel_dynamic = vessel_index_ >= 0 && bodies_.dynamic(vessel_index_);
+  const bool split =
+      settings.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting && vessel_dynamic;
 
   // Colouring input, and the vessel copies of mass splitting (one per vessel manifold, then one per joint).
   ColouringInput& in = colouring_input_;
@@ -57,7 +59,7 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
     in.body_b[mi] = b;
     in.key_a[mi] = bodyKey(world, ha);
     in.key_b[mi] = bodyKey(world, hb);
-    const bool touches_vessel = a == vessel_index_ || b == vessel_index_;
+    const bool touches_vessel = vessel_dynamic && (a == vessel_index_ || b == vessel_index_);
     if (!bodies_.dynamic(a) && !bodies_.dynamic(b))
       in.mode[mi] = ManifoldMode::Skip;
     else if (touches_vessel && !split)

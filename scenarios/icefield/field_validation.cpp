@@ -63,7 +63,7 @@ void validateIceField(const IceFieldSpec& s, const IceProperties& ice, const Flu
             "must be >= 0 (a floe is breakable when area > ratio * h^2)");
 
   if (s.kind == IceFieldSpec::Kind::File) {
-    c.require(!s.floe_file_path.empty(), kField + "floe_file_path", "a file field needs the path of a floe file");
+    c.require(!s.floe_file_path.empty(), kField + "floe_file", "a file field needs the path of a floe file");
     return;
   }
 
@@ -113,8 +113,8 @@ void validateIceField(const IceFieldSpec& s, const IceProperties& ice, const Flu
     c.require(s.j_rot >= 0, kField + "j_rot", "j_rot must be >= 0");
   }
   if (s.kind == IceFieldSpec::Kind::Grid)
-    c.require(s.grid_jitter >= 0 && s.grid_jitter <= 1, kField + "grid_jitter",
-              "grid_jitter " + c.str(s.grid_jitter) + " must be in [0, 1] (a fraction of the cell size)");
+    c.require(s.grid_jitter >= 0 && s.grid_jitter < 0.5, kField + "grid_jitter",
+              "grid_jitter " + c.str(s.grid_jitter) + " must be in [0, 0.5) (a fraction of the cell size)");
   if (s.kind == IceFieldSpec::Kind::SizeDistributed || s.kind == IceFieldSpec::Kind::Dense) {
     if (s.size_law == IceFieldSpec::SizeLaw::PowerLaw)
       c.require(std::isfinite(s.size_exponent), kField + "size_exponent", "must be a finite number");

@@ -23,6 +23,7 @@ namespace {
 // Largest linear fill of a cell: keeps a gap of a millionth of the pitch between neighbours, since a zero
 // gap counts as an overlap (convex_polygon.hpp).
 constexpr double kMaxLinearFill = 1.0 - 1e-6;
+constexpr int kPolygonRedraws = 16;   // polygonal floes: draws of the Fig. 13 shape per cell at most
 }  // namespace
 
 GeneratedField generateGridField(const IceFieldSpec& spec) {
@@ -55,15 +56,19 @@ GeneratedField generateGridField(const IceFieldSpec& spec) {
       fill = std::min(std::sqrt(concentration), kMaxLinearFill);
       makeCandidatePolygon(IceFieldSpec::Shape::Rectangular, 4, t, Eigen::Vector2d(fill * px, fill * py), rng, v);
     } else {
+      // A Fig. 13 polygon may fill too little of its box for the target: redraw it (same stream) a few
+      // times before settling for the largest that fits.
       Eigen::Vector2d local[kMaxCandidateVertices];   // the Fig. 13 start needs 4 slots even for a triangle
-      randomConvexPolygonInUnitSquare(n_ver, t, rng, local);
-      for (int k = 0; k < n_ver; ++k) v[k] = local[k];
-      // Box of the Fig. 13 polygon -> the cell, centred; then scale to the target area if it fits.
-      const Aabb2 box = boundsOf(v, n_ver);
-      for (int k = 0; k < n_ver; ++k)
-        v[k] = Eigen::Vector2d(((v[k].x() - box.x_min) / box.width() - 0.5) * px,
-                               ((v[k].y() - box.y_min) / box.height() - 0.5) * py);
-      const double area_fraction = signedAreaOf(v, n_ver) / (px * py);
+      double area_fraction = 0;
+      for (int attempt = 0; attempt < kPolygonRedraws && area_fraction < concentration; ++attempt) {
+        randomConvexPolygonInUnitSquare(n_ver, t, rng, local);
+        // Box of the Fig. 13 polygon -> the cell, centred; then scale to the target area if it fits.
+        const Aabb2 box = boundsOf(local, n_ver);
+        for (int k = 0; k < n_ver; ++k)
+          v[k] = Eigen::Vector2d(((local[k].x() - box.x_min) / box.width() - 0.5) * px,
+                                 ((local[k].y() - box.y_min) / box.height() - 0.5) * py);
+        area_fraction = signedAreaOf(v, n_ver) / (px * py);
+      }
       fill = std::min(std::sqrt(concentration / area_fraction), kMaxLinearFill);
       for (int k = 0; k < n_ver; ++k) v[k] *= fill;
     }

@@ -9,7 +9,6 @@
 #include "scenarios/icefield/property_distributions.hpp"
 
 #include <chrono>
-#include <filesystem>
 
 namespace icetank {
 
@@ -41,7 +40,7 @@ std::vector<FloeSpec> makeFloes(const icefield::FlatPolygons& polygons, const Ic
 }
 
 std::vector<FloeSpec> readFileField(const IceFieldSpec& spec, const IceProperties& ice,
-                                    const FluidProperties& fluid, const std::string& source_file) {
+                                    const FluidProperties& fluid) {
   FloeFileDefaults defaults;
   defaults.thickness_m = ice.thickness_m.value;
   defaults.density_kgpm3 = ice.density_kgpm3;
@@ -49,9 +48,8 @@ std::vector<FloeSpec> readFileField(const IceFieldSpec& spec, const IcePropertie
   defaults.sigma_c_Pa = ice.compressive_strength_Pa.value;
   defaults.water_density_kgpm3 = fluid.density_kgpm3;
   defaults.breakable_length_ratio = ice.breakable ? ice.breakable_length_ratio : 0.0;
-  std::filesystem::path path(spec.floe_file_path);
-  if (path.is_relative() && !source_file.empty()) path = std::filesystem::path(source_file).parent_path() / path;
-  std::vector<FloeSpec> floes = readFloeFile(path.string(), defaults);
+  // The scenario reader has already resolved the path against the scenario's folder (docs/scenario.md).
+  std::vector<FloeSpec> floes = readFloeFile(spec.floe_file_path, defaults);
   for (FloeSpec& f : floes)
     if (f.velocity_mps.isZero()) f.velocity_mps = fluid.ice_initial_velocity_mps;
   return floes;
@@ -77,7 +75,7 @@ IceFieldResult generateIceField(const IceFieldSpec& spec, const IceProperties& i
     case IceFieldSpec::Kind::SizeDistributed: generated = icefield::generateSizeDistributedField(spec); break;
     case IceFieldSpec::Kind::Dense: generated = icefield::generateDenseField(spec); break;
     case IceFieldSpec::Kind::File:
-      result.floes = readFileField(spec, ice, fluid, source_file);
+      result.floes = readFileField(spec, ice, fluid);
       broken = false;
       break;
   }

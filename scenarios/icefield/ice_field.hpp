@@ -43,7 +43,8 @@ struct IceFieldResult {
   std::vector<FloeSpec> floes;         // world xy outlines, CCW, convex
   std::vector<LevelIce> level_ice;     // `body` is left 0: the scene builder sets it
   IceFieldStats stats;
-  // Per floe: size in its own frame (paper: length and width of the bounding rectangle, Sec. 4.3.2) [m].
+  // Per generated floe: size in its own frame (paper: length and width of the bounding rectangle, Sec. 4.3.2;
+  // sqrt(area) twice for the size-distributed and dense fields) [m]. Empty for level and file fields.
   std::vector<Eigen::Vector2d> nominal_size_m;
 };
 

@@ -103,13 +103,23 @@ void makeNeighbourContacts(const World& world, ContactBuffers& contacts, const N
     const Eigen::Vector3d lo = v.aabb_min_m.array() - s.vessel_margin_m, hi = v.aabb_max_m.array() + s.vessel_margin_m;
     for (std::int64_t i = 0; i < n; ++i) {
       const Eigen::Vector3d c = load3(f.position_m, i);
-      const Eigen::Vector3d p(std::clamp(c.x(), lo.x(), hi.x()), std::clamp(c.y(), lo.y(), hi.y()), c.z());
+      Eigen::Vector3d p(std::clamp(c.x(), lo.x(), hi.x()), std::clamp(c.y(), lo.y(), hi.y()), c.z());
       Eigen::Vector3d nrm = c - p;
-      const double dist = nrm.norm();
+      double dist = nrm.norm();
       const double r = f.bounding_radius_m(i);
-      if (dist >= r || dist < 1e-9) continue;   // apart, or centre inside the box (no defined normal)
-      nrm /= dist;
-      const double depth = std::min(r - dist, s.max_depth_m);
+      if (dist >= r) continue;
+      double depth;
+      if (dist > 1e-9) {
+        nrm /= dist;
+        depth = std::min(r - dist, s.max_depth_m);
+      } else {
+        // Centre inside the box (a floe the bow ran over): push out through the nearest side face.
+        const double gaps[4] = {c.x() - lo.x(), hi.x() - c.x(), c.y() - lo.y(), hi.y() - c.y()};
+        const int k = static_cast<int>(std::min_element(gaps, gaps + 4) - gaps);
+        nrm = Eigen::Vector3d(k == 0 ? -1 : k == 1 ? 1 : 0, k == 2 ? -1 : k == 3 ? 1 : 0, 0);
+        p = c - gaps[k] * nrm;
+        depth = s.max_depth_m;
+      }
       out.push_back({vh, floeHandle(i), p, p - depth * nrm, nrm, depth, static_cast<std::uint8_t>(s.vessel_pair)});
     }
   }

@@ -99,7 +99,7 @@ TEST_CASE("a vertical n-gon cylinder cut by tilted planes gives its polygon area
   const double base = test::regularPolygonArea(n, r);
   CHECK(base == Approx(kPi * r * r).epsilon(3e-3));   // the polygonal cylinder against the round one
   for (double tilt : {0.0, 0.2, 0.6}) {
-    for (double z0 : {-3.0, 0.0, 1.0}) {
+    for (double z0 : {-3.0, -1.0, 0.0}) {   // the tilted planes stay clear of the caps
       const SlicePlane plane =
           SlicePlane::fromFrame(Eigen::Vector3d(0.1, -0.2, z0), Eigen::Quaterniond(Eigen::AngleAxisd(tilt, Eigen::Vector3d(1, 1, 0).normalized())));
       // The footprint (a floe's bounding circle) must reach the hull's side to find its loop.

@@ -3,6 +3,8 @@
 
 #include "fracture/detail/crack_geometry.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 using namespace icetank;
@@ -50,7 +52,7 @@ TEST_CASE("a line meets an edge where both parametrisations agree (Alg. 8)", "[f
   // Parallel and missing edges give no hit; a hit within 1e-8 of an end is clamped onto the vertex.
   CHECK_FALSE(lineEdgeIntersection(V(0, 0), V(1, 0), V(0, 1), V(3, 1), h));
   CHECK_FALSE(lineEdgeIntersection(V(0, 0), V(0, 1), V(1, 1), V(3, 1), h));
-  REQUIRE(lineEdgeIntersection(V(1 + 1e-9, 0), V(0, 1), V(1, 1), V(3, 1), h));
+  REQUIRE(lineEdgeIntersection(V(1 - 1e-9, 0), V(0, 1), V(1, 1), V(3, 1), h));
   CHECK(h.edge_t == 0.0);
   CHECK(h.point_m == V(1, 1));
 }

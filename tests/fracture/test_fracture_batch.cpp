@@ -166,6 +166,18 @@ TEST_CASE("the level ice sheet stays and loses exactly the area of the pieces it
   }
   CHECK(pieces == Approx(area(after.outline_m)).epsilon(1e-12));
   CHECK(after.convex_pieces_m.size() > 1);   // the bitten edge made the sheet concave
+
+  // The concave sheet breaks again next to the first bite and keeps the book-keeping exact.
+  const double area_before = area(after.outline_m);
+  patches.patches[0].load_point_m = Eigen::Vector3d(0.3, 6.0, 0);
+  FractureResult r2 = computeFractures(w, patches, settings(), 0.01, 3, 3);
+  REQUIRE(r2.events.size() == 1);
+  CHECK(r2.records[0].parent_area_m2 == Approx(area_before).epsilon(1e-14));
+  const double loss2 = area_before - r2.records[0].remaining_area_m2;
+  CHECK(loss2 > 0);
+  CHECK(childrenArea(r2, 0) + r2.records[0].discarded_area_m2 == Approx(loss2).epsilon(1e-9));
+  applyFractures(w, r2);
+  CHECK(w.floes.size() == r.records[0].child_count + r2.records[0].child_count);
 }
 
 TEST_CASE("a floe breaks once per step, from its first breaking patch", "[fracture][batch]") {

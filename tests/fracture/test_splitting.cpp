@@ -65,9 +65,12 @@ TEST_CASE("an odd number of wedges tilts the shortest crack by 90 / N degrees", 
 
 TEST_CASE("a too narrow half rejects the split (R_size, Alg. 9)", "[fracture][splitting]") {
   const Polygon2 rect = {{0, 0}, {10, 0}, {10, 4}, {0, 4}};
-  // Loaded 0.7 m from the corner: the left half is 0.7 x 4, side ratio 5.7 > 5.
-  CHECK(trySplit(rect, crackUp(V(0.7, 0), 4, 3.0), 2.0, 5.0, kThresholds).outcome == SplitOutcome::Narrow);
-  CHECK(trySplit(rect, crackUp(V(0.7, 0), 4, 3.0), 2.0, 6.0, kThresholds).outcome == SplitOutcome::Split);
+  // Loaded 0.7 m from the corner, N = 2 (only the vertical ray enters): the left half is 0.7 x 4, side
+  // ratio 5.7 > 5.
+  CHECK(trySplit(rect, crackUp(V(0.7, 0), 2, 3.0), 2.0, 5.0, kThresholds).outcome == SplitOutcome::Narrow);
+  CHECK(trySplit(rect, crackUp(V(0.7, 0), 2, 3.0), 2.0, 6.0, kThresholds).outcome == SplitOutcome::Split);
+  // With N = 4 the 45 degree ray to the near side (0.99 m) is the shortest: too short to split at all.
+  CHECK(trySplit(rect, crackUp(V(0.7, 0), 4, 3.0), 2.0, 5.0, kThresholds).outcome == SplitOutcome::TooShort);
 }
 
 TEST_CASE("a half below the flake area rejects the split", "[fracture][splitting]") {

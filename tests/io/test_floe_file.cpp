@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 using namespace icetank;
 
 namespace {
@@ -99,7 +101,7 @@ TEST_CASE("writing floes and reading them back gives the same values bit for bit
   floes[0].center_z_m = -0.0375;
   floes[1].outline_world_m = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   floes[1].sigma_f_Pa = 7.5e5;
-  const std::string path = "test_floe_file_roundtrip.floes";
+  const std::string path = std::to_string(::getpid()) + "_test_floe_file_roundtrip.floes";   // unique per run
   writeFloeFile(path, floes);
   const auto back = readFloeFile(path, FloeFileDefaults{});
   std::remove(path.c_str());

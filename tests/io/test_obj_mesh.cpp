@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 using namespace icetank;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
@@ -36,10 +38,12 @@ std::string pieceError(const std::string& path) {
   return "";
 }
 
-// Writes `bytes` to a scratch file in the working directory and returns its path.
+// Writes `bytes` to a scratch file in the working directory and returns its path. The process id keeps the
+// 1- and 2-thread runs of this suite, which CTest may start at the same time, off each other's files.
 std::string scratch(const std::string& name, const std::string& bytes) {
-  std::ofstream(name, std::ios::binary) << bytes;
-  return name;
+  const std::string path = std::to_string(::getpid()) + "_" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
 }
 
 }  // namespace
@@ -92,7 +96,7 @@ TEST_CASE("garbage, empty and faceless files give an InputError, never a crash",
              Contains("fewer than 3"));
   for (const char* f : {"test_obj_garbage.obj", "test_obj_empty.obj", "test_obj_text.obj", "test_obj_index.obj",
                         "test_obj_nan.obj", "test_obj_two.obj"})
-    std::remove(f);
+    std::remove((std::to_string(::getpid()) + "_" + f).c_str());
 }
 
 TEST_CASE("each OBJ group becomes one convex piece with coplanar triangles merged into polygons",
@@ -117,7 +121,7 @@ TEST_CASE("a non-convex collision piece is refused naming the piece", "[io][obj_
   CHECK_THAT(pieceError(data("l_prism.obj")), Contains("piece 'l_block'") && Contains("not convex"));
   CHECK_THAT(pieceError(scratch("test_obj_flat.obj", "g plate\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")),
              Contains("piece 'plate'") && Contains("flat"));
-  std::remove("test_obj_flat.obj");
+  std::remove((std::to_string(::getpid()) + "_test_obj_flat.obj").c_str());
 }
 
 TEST_CASE("mesh inspect reports defects and mass properties without throwing", "[io][obj_mesh][inspect]") {

@@ -29,7 +29,7 @@ bool separated2d(const Polygon2& p, const Polygon2& q) {
 
 TEST_CASE("benchmark floes are convex, within size bounds, at equilibrium and never overlap", "[scenarios][bench_scenes]") {
   const double h = 0.8;
-  const World w = makeBenchmarkField(1500, 0.6, 3, 12, h, 9);
+  const World w = makeBenchmarkField(1500, 0.8, 3, 12, h, 9);
   REQUIRE(w.floes.size() == 1500);
   std::vector<Polygon2> outlines;
   for (std::int64_t i = 0; i < w.floes.size(); ++i) {
@@ -39,8 +39,8 @@ TEST_CASE("benchmark floes are convex, within size bounds, at equilibrium and ne
     CHECK(isConvex(o));
     CHECK(isCounterClockwise(o));
     const double ext = std::max(w.floes.aabb_max_m(i, 0) - w.floes.aabb_min_m(i, 0), w.floes.aabb_max_m(i, 1) - w.floes.aabb_min_m(i, 1));
-    CHECK(ext <= 12 + 1e-9);
-    CHECK(ext >= 0.5 * 3);
+    CHECK(ext <= 12 + 0.8 * 3);   // a cell plus its node jitter (0.2 d_min on each side)
+    CHECK(ext >= 0.4 * 3);
     // Archimedes for a prism: draft = h rho_i / rho_w, so the centre sits at h (0.5 - rho_i / rho_w).
     CHECK(w.floes.position_m(i, 2) == Approx(h * (0.5 - 900.0 / 1025.0)).epsilon(1e-12));
     outlines.push_back(o);
@@ -55,13 +55,14 @@ TEST_CASE("benchmark floes are convex, within size bounds, at equilibrium and ne
       ++close_pairs;
       CHECK(separated2d(outlines[i], outlines[j]));
     }
-  CHECK(close_pairs > 0);
+  INFO("close pairs " << close_pairs);
+  CHECK(close_pairs > 100);   // the test has teeth: many AABBs overlap
 }
 
 TEST_CASE("benchmark fields reach the requested concentration", "[scenarios][bench_scenes]") {
   for (double c : {0.3, 0.5, 0.7}) {
     const World w = makeBenchmarkField(4000, c, 5, 20, 1.0, 4);
-    CHECK(floeConcentration(w) == Approx(c).epsilon(0.05));
+    CHECK(floeConcentration(w) == Approx(c).epsilon(0.03));
   }
 }
 

@@ -26,19 +26,22 @@ void requireConvexPieces(const HullMeshes& h) {
   for (const ConvexPolyhedron& p : h.collision) {
     INFO(p.name);
     REQUIRE(p.face_normals.size() >= 4);
-    double scale = 1;
+    double scale = 1, worst_behind = -1e300, worst_planar = 0;
     for (const auto& v : p.vertices_m) scale = std::max(scale, v.norm());
     for (std::size_t f = 0; f < p.face_normals.size(); ++f) {
-      for (const auto& v : p.vertices_m) REQUIRE(p.face_normals[f].dot(v) <= p.face_offsets_m[f] + 1e-9 * scale);
+      for (const auto& v : p.vertices_m) worst_behind = std::max(worst_behind, p.face_normals[f].dot(v) - p.face_offsets_m[f]);
       for (std::uint32_t i = p.face_vertex_offset[f]; i < p.face_vertex_offset[f + 1]; ++i)
-        REQUIRE(std::abs(p.face_normals[f].dot(p.vertices_m[p.face_vertices[i]]) - p.face_offsets_m[f]) <= 1e-9 * scale);
+        worst_planar = std::max(worst_planar, std::abs(p.face_normals[f].dot(p.vertices_m[p.face_vertices[i]]) - p.face_offsets_m[f]));
     }
-    REQUIRE(convexVolume(p) > 0);
+    CHECK(worst_behind <= 1e-9 * scale);
+    CHECK(worst_planar <= 1e-9 * scale);
+    CHECK(convexVolume(p) > 0);
   }
 }
 
 // Every fluid-mesh vertex lies in (or on) some collision piece: the pieces cover the hull's surface.
 void requireCovered(const HullMeshes& h) {
+  std::size_t uncovered = 0;
   for (const auto& v : h.fluid.vertices_m) {
     bool inside_some = false;
     for (const ConvexPolyhedron& p : h.collision) {
@@ -47,8 +50,9 @@ void requireCovered(const HullMeshes& h) {
         inside = p.face_normals[f].dot(v) <= p.face_offsets_m[f] + 1e-9 * (1 + v.norm());
       inside_some = inside_some || inside;
     }
-    REQUIRE(inside_some);
+    uncovered += inside_some ? 0 : 1;
   }
+  CHECK(uncovered == 0);
 }
 
 void requireGoodFluidMesh(const HullMeshes& h) {
@@ -128,7 +132,6 @@ TEST_CASE("Wigley collision pieces are convex, cover the hull, and exceed its vo
   const double excess = (h.collision_volume_m3 - h.fluid_volume_m3) / h.fluid_volume_m3;
   CHECK(excess >= -1e-12);   // a cover cannot be smaller
   CHECK(excess < 0.03);
-  WARN("wigley 40x10, 10 pieces: collision volume exceeds the fluid volume by " << 100 * excess << " %");
 }
 
 TEST_CASE("a cylinder hull displaces the polygon area times the draft", "[scenarios][hulls]") {

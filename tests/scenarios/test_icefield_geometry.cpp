@@ -44,6 +44,17 @@ TEST_CASE("the SAT test reports overlap exactly when the intersection area is po
   CHECK(apart > 500);
 }
 
+TEST_CASE("the overlap oracle of the field suites measures the area two squares share", "[scenarios][icefield]") {
+  FloeSpec a, b, c;
+  a.outline_world_m = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  b.outline_world_m = {{0.5, 0.25}, {1.5, 0.25}, {1.5, 1.25}, {0.5, 1.25}};   // shares 0.5 x 0.75
+  c.outline_world_m = {{2, 0}, {3, 0}, {3, 1}, {2, 1}};
+  CHECK(test::largestOverlap_m2({a, b, c}) == Approx(0.375));
+  CHECK(test::largestOverlap_m2({a, c}) == 0.0);
+  CHECK_FALSE(test::convexAndCcw({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));   // clockwise
+  CHECK_FALSE(test::convexAndCcw({{0, 0}, {2, 0}, {1, 0.2}, {2, 1}, {0, 1}}));   // concave
+}
+
 TEST_CASE("touching polygons count as overlapping, like Boost.Geometry's intersects", "[scenarios][icefield]") {
   const std::vector<Eigen::Vector2d> a{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Eigen::Vector2d> b{{1, 0}, {2, 0}, {2, 1}, {1, 1}};

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/floe_file.hpp"
+#include "io/input_error.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 #include "test_icefield_oracles.hpp"
 

@@ -50,12 +50,12 @@ TEST_CASE("a valid spec passes and every kind of bad field parameter names its e
   expectError([](IceFieldSpec& s, IceProperties&) { s.d_lim = 0.5; }, F + "d_lim", ">= 1");
   expectError([](IceFieldSpec& s, IceProperties&) { s.n_fails = 0; }, F + "n_fails", ">= 1");
   expectError([](IceFieldSpec& s, IceProperties&) { s.n_size = 0; }, F + "n_size", ">= 1");
-  expectError([](IceFieldSpec& s, IceProperties&) { s.kind = IceFieldSpec::Kind::Grid; s.grid_jitter = 2; }, F + "grid_jitter", "[0, 1]");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.kind = IceFieldSpec::Kind::Grid; s.grid_jitter = 2; }, F + "grid_jitter", "[0, 0.5)");
   expectError([](IceFieldSpec& s, IceProperties&) { s.d_min_m = 1e-5; }, F + "d_min_m", "check the units");
   expectError([](IceFieldSpec& s, IceProperties&) {
     s.kind = IceFieldSpec::Kind::Dense; s.size_law = IceFieldSpec::SizeLaw::LogNormal; s.size_median_m = 0; },
     F + "size_median_m", "lognormal");
-  expectError([](IceFieldSpec& s, IceProperties&) { s.kind = IceFieldSpec::Kind::File; }, F + "floe_file_path", "path");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.kind = IceFieldSpec::Kind::File; }, F + "floe_file", "path");
 }
 
 TEST_CASE("bad ice properties name their element under /scenario/scene/ice", "[scenarios][icefield]") {

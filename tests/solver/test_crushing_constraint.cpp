@@ -293,7 +293,7 @@ TEST_CASE("crushing gives the same bits at 1 and 2 threads", "[solver][crushing]
       f.outline_world_m.emplace_back(x + c * v.x() - s * v.y(), y + s * v.x() + c * v.y());
     f.thickness_m = h;
     f.flags = kFloeBreakable;
-    f.center_z_m = 0.02 * std::sin(k);
+    f.center_z_m = -0.3 + 0.02 * std::sin(k);   // below z = 0, where the Wigley sides flare out (valid patches)
     specs.push_back(f);
   }
   w.floes.append(specs);
