@@ -11,4 +11,7 @@ add_executable(icetank
   cmd_view.cpp
   cmd_sweep.cpp
 )
-target_link_libraries(icetank PRIVATE icetank_library icetank_warnings)
+target_link_libraries(icetank PRIVATE icetank_library icetank_warnings icetank_sweep)
+if(TARGET MPI::MPI_CXX)
+  target_link_libraries(icetank PRIVATE MPI::MPI_CXX)   # `icetank sweep` under mpirun (scenarios/sweep)
+endif()

@@ -53,7 +53,8 @@ constexpr IntCounter kIntCounters[] = {
     {"fractures", &StepRecord::fractures},
 };
 
-constexpr std::uint64_t kSeriesChunkRows = 1024;
+// One chunk per flush: each flush then compresses and writes whole chunks once, never re-opens a partial one.
+constexpr std::uint64_t kSeriesChunkRows = ResultWriter::kFlushEverySteps;
 constexpr int kSeriesDeflate = 4;
 constexpr int kSnapshotDeflate = 1;   // snapshots are large: favour speed, outlines compress little anyway
 

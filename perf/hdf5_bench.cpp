@@ -117,7 +117,8 @@ int main(int argc, char** argv) {
   writer.flush();
   const double series_s = now_s() - t0;
 
-  // 2. Snapshots of the whole field.
+  // 2. Snapshots of the whole field (the vessel's static geometry first, as writeSnapshot(World) would).
+  writer.writeVesselGeometry(captureVesselGeometry(world));
   double capture_s = 0, write_s = 0, snapshot_bytes = 0;
   std::uint64_t hash = 0;
   for (long k = 0; k < snapshots; ++k) {

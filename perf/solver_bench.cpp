@@ -20,8 +20,8 @@ using namespace icetank;
 
 namespace {
 
-World makeScene(std::int64_t floes, double d_min, double d_max, double overlap_m) {
-  World w = makeBenchmarkField(floes, 0.75, d_min, d_max, 1.0, 42);
+World makeScene(std::int64_t floes, double concentration, double d_min, double d_max, double overlap_m) {
+  World w = makeBenchmarkField(floes, concentration, d_min, d_max, 1.0, 42);
   const std::size_t v = addBoxVessel(w, 1.0, overlap_m);
   RigidBody& vessel = w.bodies[v];
   vessel.motion = MotionType::Dynamic;
@@ -52,9 +52,9 @@ struct Timing {
 };
 
 // `steps` solves of the same contacts (warm-started from the previous one), as a settled field would see.
-Timing timeSolve(const World& scene, int threads, int steps) {
+Timing timeSolve(std::int64_t floes, int threads, int steps) {
   Runtime::instance()->setThreads(threads);
-  World w = scene;
+  World w = makeScene(floes, 0.75, 5, 20, 1.0);   // built afresh: a World copy shares its Views
   ContactBuffers contacts;
   solver_detail::makeNeighbourContacts(w, contacts, {});
   ContactSolver solver;
@@ -83,10 +83,9 @@ int main(int argc, char** argv) {
   const int steps = argc > 2 ? std::atoi(argv[2]) : 5;
   Runtime runtime(1);
 
-  const World scene = makeScene(floes, 5, 20, 1.0);
   double ms1 = 0;
   for (int threads : {1, 2}) {
-    const Timing t = timeSolve(scene, threads, steps);
+    const Timing t = timeSolve(floes, threads, steps);
     if (threads == 1) ms1 = t.solve_ms + t.correct_ms;
     const double ms = t.solve_ms + t.correct_ms;
     std::printf("stage=solver floes=%lld contacts_manifolds=%lld threads=%d iterations=%d colours=%d "
@@ -98,12 +97,12 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(t.hash));
   }
 
-  // Vessel treatments: a field of small floes so that the vessel touches many; cold start, residual after N.
+  // Vessel treatments: small floes at 50 % so that the vessel touches many without jamming the whole field;
+  // cold start, residual over the vessel's contacts after N iterations.
   Runtime::instance()->setThreads(2);
-  const World dense = makeScene(std::min<std::int64_t>(floes, 20000), 1, 3, 40.0);
   for (auto mode : {SimulationSettings::VesselConstraints::Sequential, SimulationSettings::VesselConstraints::MassSplitting}) {
     for (int n : {5, 10, 20, 50, 200}) {
-      World w = dense;
+      World w = makeScene(std::min<std::int64_t>(floes, 20000), 0.5, 1, 3, 40.0);
       ContactBuffers contacts;
       solver_detail::makeNeighbourContacts(w, contacts, {});
       ContactSolver solver;
@@ -114,12 +113,12 @@ int main(int argc, char** argv) {
       const SolverStats s = solver.solveVelocities(w, contacts, joints, settings, 0.01);
       Eigen::Vector3d f, tq;
       vesselContactLoad(w, contacts, 0.01, f, tq);
-      std::printf("stage=vessel_constraints mode=%s iterations=%d vessel_manifolds=%lld residual_mps=%.4e "
-                  "last_change_Ns=%.4e vessel_force_x_N=%.6e\n",
+      std::printf("stage=vessel_constraints mode=%s iterations=%d vessel_manifolds=%lld vessel_residual_mps=%.4e "
+                  "residual_mps=%.4e vessel_force_x_N=%.6e\n",
                   mode == SimulationSettings::VesselConstraints::Sequential ? "sequential" : "mass_splitting", n,
                   static_cast<long long>(mode == SimulationSettings::VesselConstraints::Sequential ? s.sequential_manifolds
                                                                                                   : s.vessel_copies),
-                  s.residual_mps, s.last_change_Ns, f.x());
+                  s.vessel_residual_mps, s.residual_mps, f.x());
     }
   }
   return 0;

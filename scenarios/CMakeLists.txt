@@ -8,10 +8,11 @@ set(ICETANK_SCENARIO_XML
   ${CMAKE_CURRENT_SOURCE_DIR}/xml/field_100k.xml
 )
 set(_embed ${PROJECT_BINARY_DIR}/generated/icetank_builtin_scenarios.inc)
+string(REPLACE ";" "|" _embed_files "${ICETANK_SCENARIO_XML}")   # a list would split the command line
 add_custom_command(OUTPUT ${_embed}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${_embed} "-DFILES=${ICETANK_SCENARIO_XML}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_embed} "-DFILES=${_embed_files}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
   DEPENDS ${ICETANK_SCENARIO_XML} ${PROJECT_SOURCE_DIR}/cmake/EmbedScenarios.cmake
-  COMMENT "Embedding built-in scenarios")
+  COMMENT "Embedding built-in scenarios" VERBATIM)
 
 add_library(icetank_scenarios STATIC
   builtin.cpp
@@ -35,3 +36,5 @@ target_sources(icetank_scenarios PRIVATE
 add_library(icetank_bench_scenes STATIC bench_scenes.cpp)
 target_link_libraries(icetank_bench_scenes PUBLIC icetank_kernels PRIVATE icetank_warnings)
 target_link_libraries(icetank_scenarios PUBLIC icetank_bench_scenes)
+# Parameter sweeps (scenarios/sweep): its own library, MPI optional.
+add_subdirectory(sweep)

@@ -50,6 +50,7 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   in.key_b.resize(static_cast<std::size_t>(nm));
   in.mode.resize(static_cast<std::size_t>(nm));
   std::int64_t copies = 0;
+  vessel_manifolds_.clear();
   for (std::int64_t m = 0; m < nm; ++m) {
     const auto mi = static_cast<std::size_t>(m);
     const std::int64_t first = rows_.manifold_offset(m);
@@ -67,6 +68,7 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
     else
       in.mode[mi] = ManifoldMode::Colour;
     if (touches_vessel && split && in.mode[mi] != ManifoldMode::Skip) ++copies;
+    if (touches_vessel) vessel_manifolds_.push_back(m);
   }
   std::int64_t joint_copies = 0;
   for (const PrismaticJoint& j : joints)
@@ -175,6 +177,7 @@ SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contact
           return r;
         },
         maxOf);
+    for (std::int64_t m : vessel_manifolds_) stats.vessel_residual_mps = maxOf(stats.vessel_residual_mps, residual(m));
     for (const JointRows& jr : joint_rows_)
       stats.residual_mps = maxOf(stats.residual_mps, jointResidual(jr, bodies_.v_mps, bodies_.w_radps));
   }

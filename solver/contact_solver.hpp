@@ -46,7 +46,7 @@ struct SolverSettings {
   int split_iterations = -1;           // split-impulse iterations; -1: `iterations`
   double restitution_threshold_mps = 0.05;   // slower approaches do not bounce
   double stick_speed_mps = 1e-3;       // tangential speed at the start of the step below which mu_s applies
-  bool persistent_colours = true;      // try each pair's colour of the previous step first
+  bool persistent_colours = false;     // try each pair's colour of the previous step first (costs a lookup)
   bool compute_residual = true;        // evaluate SolverStats::residual_mps (one extra pass)
 };
 
@@ -56,6 +56,7 @@ SolverSettings solverSettingsFrom(const SimulationSettings& simulation);
 struct SolverStats {
   int iterations = 0;                  // iterations done (fewer than asked when the tolerance stopped it)
   double residual_mps = 0;             // largest complementarity violation after the solve [m/s]
+  double vessel_residual_mps = 0;      // the same over the vessel's contacts only [m/s]
   double last_change_Ns = 0;           // largest impulse change of the last iteration [N s]
   int colours = 0;                     // colours in use
   std::int64_t manifolds = 0;          // manifolds with at least one dynamic body
@@ -104,6 +105,7 @@ class ContactSolver {
   ColouringInput colouring_input_;
   Colouring colouring_;
   std::int64_t vessel_index_ = -1;      // solver index of the vessel, -1 without one
+  std::vector<std::int64_t> vessel_manifolds_;   // manifolds touching the dynamic vessel, ascending
   // Set by solveVelocities, consumed by correctPositions: the rows belong to these contacts.
   const ContactBuffers* prepared_for_ = nullptr;
   std::int64_t prepared_count_ = -1;

@@ -12,3 +12,4 @@ icetank_add_test_suite(test_icefield_validation SOURCES test_icefield_validation
 icetank_add_test_suite(test_icefield_stats SOURCES test_icefield_stats.cpp LIBS icetank_scenarios)
 icetank_add_test_suite(test_hulls SOURCES test_hulls.cpp LIBS icetank_scenarios)
 icetank_add_test_suite(test_bench_scenes SOURCES test_bench_scenes.cpp LIBS icetank_bench_scenes)
+icetank_add_test_suite(test_sweep_plan SOURCES test_sweep_plan.cpp LIBS icetank_sweep)

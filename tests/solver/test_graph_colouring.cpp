@@ -50,6 +50,7 @@ TEST_CASE("a field's colouring is valid, puts the vessel in the sequential part,
   ContactSolver a, b;
   std::vector<PrismaticJoint> joints;
   SolverSettings settings;
+  settings.persistent_colours = true;
   const SolverStats sa = a.solveVelocities(w, contacts, joints, settings, 0.01);
   REQUIRE(sa.manifolds > 1000);
   CHECK(colouringIsValid(a.colouringInput(), a.colouring()));
