@@ -30,6 +30,24 @@ inline constexpr bool kKokkosIsParallel = false;
 #endif
 // Below this many items a kernel runs inline: task spawn costs more than the work.
 inline constexpr Index kSerialCutoff = 256;
+
+// Inside a TBB task, View copies must not touch the allocation reference counts: Kokkos does the same in
+// its own parallel regions (tracking is thread-local), and counts updated from several threads at once
+// are what would otherwise free a buffer that is still in use. Restores the previous state on exit.
+class ViewTrackingOff {
+ public:
+  ViewTrackingOff() : was_on_(Kokkos::Impl::SharedAllocationRecord<void, void>::tracking_enabled() != 0) {
+    if (was_on_) Kokkos::Impl::SharedAllocationRecord<void, void>::tracking_disable();
+  }
+  ~ViewTrackingOff() {
+    if (was_on_) Kokkos::Impl::SharedAllocationRecord<void, void>::tracking_enable();
+  }
+  ViewTrackingOff(const ViewTrackingOff&) = delete;
+  ViewTrackingOff& operator=(const ViewTrackingOff&) = delete;
+
+ private:
+  bool was_on_;
+};
 }  // namespace detail
 
 // Runs body(i) for i in [0, n). `label` names the kernel in profiles ("icetank::fluid::buoyancy").
@@ -46,6 +64,7 @@ void parallelFor(const char* label, Index n, const Body& body) {
       return;
     }
     tbb::parallel_for(tbb::blocked_range<Index>(0, n, 64), [&](const tbb::blocked_range<Index>& r) {
+      detail::ViewTrackingOff no_tracking;
       for (Index i = r.begin(); i != r.end(); ++i) body(i);
     });
   }
@@ -67,6 +86,7 @@ void parallelForCoarse(const char* label, Index n, const Body& body) {
       return;
     }
     tbb::parallel_for(tbb::blocked_range<Index>(0, n, 1), [&](const tbb::blocked_range<Index>& r) {
+      detail::ViewTrackingOff no_tracking;
       for (Index i = r.begin(); i != r.end(); ++i) body(i);
     });
   }

@@ -15,3 +15,7 @@ icetank_add_benchmark(broad_phase_bench broad_phase_bench.cpp)
 icetank_add_benchmark(narrow_phase_bench narrow_phase_bench.cpp)
 icetank_add_benchmark(solver_bench solver_bench.cpp)
 icetank_add_benchmark(colouring_bench colouring_bench.cpp)
+# Issue 7 (performance harness): whole-step drivers and the callgrind regression-gate workloads.
+icetank_add_benchmark(step_bench step_bench.cpp)
+icetank_add_benchmark(scene_step_bench scaling/scene_step_bench.cpp)
+icetank_add_benchmark(gate_workloads gate/gate_workloads.cpp)

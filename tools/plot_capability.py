@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """DP capability polar plot from an `icetank sweep` summary (docs/sweep.md).
 
     tools/plot_capability.py OUT/summary.h5 [--out capability.png] [--angle NAME] [--curve NAME]

@@ -20,7 +20,7 @@
   <scene>
     <vessel>
       <builtin_hull type="ship" length_m="228" beam_m="42" draft_m="12" depth_m="19" stem_angle_deg="30"
-                    waterline_entrance_half_angle_deg="35"/>
+                    entrance_half_angle_deg="35"/>
       <scale>0.025</scale>
       <initial_position_m x="4.5" y="0" z="-0.05"/>
       <initial_rpy_rad roll="0" pitch="0" yaw="0.1745"/>

@@ -16,7 +16,7 @@
   <scene>
     <vessel>
       <builtin_hull type="ship" length_m="228" beam_m="42" draft_m="12" depth_m="19" stem_angle_deg="30"
-                    waterline_entrance_half_angle_deg="35"/>
+                    entrance_half_angle_deg="35"/>
       <initial_position_m x="700" y="0" z="-2"/>
     </vessel>
     <tank>

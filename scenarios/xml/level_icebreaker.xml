@@ -15,7 +15,7 @@
   <scene>
     <vessel>
       <builtin_hull type="ship" length_m="100" beam_m="20" draft_m="7" depth_m="12" stem_angle_deg="25"
-                    waterline_entrance_half_angle_deg="30"/>
+                    entrance_half_angle_deg="30"/>
       <initial_position_m x="60" y="0" z="-1"/>
       <initial_velocity_mps x="2" y="0" z="0"/>
     </vessel>

@@ -1,1 +1,15 @@
 # tests/perf: suites of this stage (icetank_add_test_suite, see tests/CMakeLists.txt).
+# The callgrind regression gate (perf/gate/run_gate.sh, label perf) against the committed baseline; it
+# leaves its counts for perf.gate_can_fail, which reuses them (one callgrind run for both tests).
+find_program(ICETANK_VALGRIND valgrind)
+if(ICETANK_VALGRIND)
+  add_test(NAME perf.gate
+           COMMAND ${PROJECT_SOURCE_DIR}/perf/gate/run_gate.sh ${PROJECT_BINARY_DIR}
+                   --counts-out ${PROJECT_BINARY_DIR}/perf/gate_counts.txt)
+  set_tests_properties(perf.gate PROPERTIES LABELS perf TIMEOUT 600 FIXTURES_SETUP icetank_gate_counts)
+  add_test(NAME perf.gate_can_fail
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gate_can_fail.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(perf.gate_can_fail PROPERTIES LABELS perf TIMEOUT 600 FIXTURES_REQUIRED icetank_gate_counts)
+else()
+  message(STATUS "valgrind not found: the perf regression gate tests are not registered")
+endif()
