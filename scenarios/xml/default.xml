@@ -3,8 +3,8 @@
   default — the README's quick-start case: an oblique towing test of a model-scale drillship in managed ice.
 
   A 1:40 model of a 228 m drillship with an ice-breaking bow (built-in "ship" hull, 5.7 x 1.05 x 0.3 m at
-  model scale) is towed by the carriage at 0.2 m/s along the tank at a 10 degree heading, through a field of
-  broken model ice: 75 % concentration, floes 0.25-1 m (10-40 m full scale), 3.75 cm thick (1.5 m full
+  model scale) is towed by the carriage at 0.3 m/s along the tank at a 10 degree heading, through a field of
+  broken model ice: 75 % concentration, floes 0.5-2 m (20-80 m full scale), 3.75 cm thick (1.5 m full
   scale), model-ice strengths (sigma_f 30 kPa, sigma_c 60 kPa, E 60 MPa). Fracture is on: the bow crushes,
   splits and bends floes. Results: icetank-out/ (result.h5 with the loads, snapshots and fracture events;
   timeseries.csv; result.xdmf for ParaView); tools/run-default.sh also draws a picture of the final state.
@@ -38,7 +38,8 @@
       <youngs_modulus_Pa>6e7</youngs_modulus_Pa>
       <poisson_ratio>0.3</poisson_ratio>
       <breakable>true</breakable>
-      <geometric_scale>0.025</geometric_scale>
+      <!-- the paper's fracture thresholds (flake area, cleaning edge) are model-scale values: scale 1 -->
+      <geometric_scale>1</geometric_scale>
     </ice>
     <fluid>
       <density_kgpm3>1000</density_kgpm3>
@@ -55,14 +56,14 @@
       <y_max_m>4.8</y_max_m>
       <concentration>0.75</concentration>
       <seed>7</seed>
-      <d_min_m>0.25</d_min_m>
-      <d_max_m>1.0</d_max_m>
+      <d_min_m>0.5</d_min_m>
+      <d_max_m>2.0</d_max_m>
       <margin_b_m>0.1</margin_b_m>
     </ice_field>
     <simulation_type kind="towing">
       <towing>
-        <speed_mps>0.2</speed_mps>
-        <distance_m>6</distance_m>
+        <speed_mps>0.3</speed_mps>
+        <distance_m>8</distance_m>
       </towing>
     </simulation_type>
   </scene>

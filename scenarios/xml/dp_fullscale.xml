@@ -29,6 +29,8 @@
       <flexural_strength_Pa>500000</flexural_strength_Pa>
       <compressive_strength_Pa>2000000</compressive_strength_Pa>
       <youngs_modulus_Pa>5e9</youngs_modulus_Pa>
+      <!-- full scale: the paper's model-scale fracture thresholds scaled by 40 -->
+      <geometric_scale>40</geometric_scale>
     </ice>
     <fluid>
       <current_mps x="0.5" y="0" z="0"/>

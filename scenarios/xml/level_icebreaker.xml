@@ -29,6 +29,8 @@
       <flexural_strength_Pa>500000</flexural_strength_Pa>
       <compressive_strength_Pa>2000000</compressive_strength_Pa>
       <youngs_modulus_Pa>5e9</youngs_modulus_Pa>
+      <!-- full scale: the paper's model-scale fracture thresholds scaled by 40 -->
+      <geometric_scale>40</geometric_scale>
     </ice>
     <contact>
       <ice_structure><static_friction>0.1</static_friction><kinetic_friction>0.1</kinetic_friction></ice_structure>

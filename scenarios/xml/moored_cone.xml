@@ -26,6 +26,8 @@
       <thickness_m>1.2</thickness_m>
       <flexural_strength_Pa>500000</flexural_strength_Pa>
       <compressive_strength_Pa>2000000</compressive_strength_Pa>
+      <!-- full scale: the paper's model-scale fracture thresholds scaled by 40 -->
+      <geometric_scale>40</geometric_scale>
     </ice>
     <fluid>
       <current_mps x="0.4" y="0" z="0"/>

@@ -1,4 +1,8 @@
-# tests/apps: suites of this stage (icetank_add_test_suite, see tests/CMakeLists.txt).
+# tests/apps: the command line and the installed library, driven from shell scripts.
+add_test(NAME embedding.find_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embedding_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(embedding.find_package PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "controller calls 40")
+
 # icetank sweep end to end (serial, --jobs 2, array tasks, mpirun -n 2/3, failing run, restart, bad input).
 add_test(NAME test_sweep_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:icetank>
          ${PROJECT_SOURCE_DIR}/tests/data/sweep ${CMAKE_CURRENT_BINARY_DIR}/sweep_work)
