@@ -8,12 +8,15 @@
 // The Simulation is built from the field_100k scenario with its ice field switched off (no generation
 // cost), then its World is replaced by the benchmark scene. Prints per-stage lines, the whole step, the CPU
 // time of the process (wall time on a loaded machine also counts waiting), bytes per floe and peak RSS.
+// Under `valgrind --tool=callgrind --instr-atstart=no` only the measured steps are counted (the profile of
+// perf/RESULTS.md).
 #include "kernels/runtime.hpp"
 #include "scenarios/bench_scenes.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
 
 #include <sys/resource.h>
+#include <valgrind/callgrind.h>
 
 #include <chrono>
 #include <cstdio>
@@ -55,7 +58,10 @@ Result runOnce(std::int64_t floes, std::int64_t warmup, std::int64_t steps) {
   const auto before = sim.stageTimes();
   const double cpu0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
+  // Only the measured steps are instrumented under `valgrind --tool=callgrind --instr-atstart=no`.
+  CALLGRIND_START_INSTRUMENTATION;
   for (std::int64_t k = 0; k < steps; ++k) sim.step();
+  CALLGRIND_STOP_INSTRUMENTATION;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Result r;
   r.ms_per_step = 1e3 * wall / static_cast<double>(steps);
