@@ -148,7 +148,7 @@ TEST_CASE("dynamic positioning, mooring lines, thrust and built-in hull paramete
   const Scenario dp = readScenarioFile(data("scenario_dp.xml"));
   CHECK(dp.scene.vessel.builtin_hull == "ship");
   CHECK(dp.scene.vessel.builtin_parameters ==
-        std::vector<std::pair<std::string, double>>{{"length_m", 90}, {"beam_m", 20}, {"draft_m", 8}});
+        std::vector<std::pair<std::string, double>>{{"length_m", 90}, {"beam_m", 20}, {"draft_m", 8}, {"depth_m", 14}});
   CHECK(dp.scene.ice_field.kind == IceFieldSpec::Kind::File);
   CHECK(dp.scene.ice_field.floe_file_path == data("field.floes"));
   const DpSpec& d = dp.scene.type.dp;

@@ -4,7 +4,7 @@
 <scenario>
   <scene>
     <vessel>
-      <builtin_hull type="ship" length_m="90" beam_m="20" draft_m="8"/>
+      <builtin_hull type="ship" length_m="90" beam_m="20" draft_m="8" depth_m="14"/>
       <initial_position_m x="50" y="0" z="0"/>
     </vessel>
     <tank><length_m>200</length_m><width_m>100</width_m></tank>
