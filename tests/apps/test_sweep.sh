@@ -86,5 +86,15 @@ else
   echo "SKIPPED: mpirun not found, the MPI part of the sweep test did not run"
 fi
 
+# ---- capability plot from the summary (Debian python3-h5py + matplotlib) ----
+if /usr/bin/python3 -c "import h5py, matplotlib" > /dev/null 2>&1; then
+  /usr/bin/python3 "$(dirname "$0")/../../tools/plot_capability.py" "$WORK/serial/summary.h5" --out "$WORK/capability.png" \
+    > "$WORK/plot.log" 2>&1
+  if grep -q "5 of 6 runs plotted" "$WORK/plot.log" && [ -s "$WORK/capability.png" ]; then pass "capability plot of the 5 good runs"
+  else fail "plot_capability:"; cat "$WORK/plot.log"; fi
+else
+  echo "SKIPPED: /usr/bin/python3 lacks h5py or matplotlib, the capability plot was not drawn"
+fi
+
 echo "$failures failure(s)"
 [ $failures -eq 0 ]
