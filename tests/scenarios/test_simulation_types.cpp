@@ -117,14 +117,24 @@ TEST_CASE("mooring: the static offset under a constant force matches the spread'
   }
   // Linear springs along x and y: K_xx = 2 k + 2 T0 / R (the transverse lines add their geometric stiffness).
   const double K = 2 * k + 2 * T0 / R, F = 5e4;
-  Simulation sim(sc, noOutput(8000));
+  Simulation sim(sc, noOutput(3000));
   ThrustCommand push;
   push.surge_N = F;
   sim.setThrust(push);
-  sim.run();
-  const StepRecord& r = sim.lastRecord();
-  CHECK(r.position_m.x() - 500 == Approx(F / K).epsilon(0.02));
-  CHECK(r.mooring_force_N.x() == Approx(-F).epsilon(0.02));
+  // Quadratic drag hardly damps the slow surge oscillation (period 2 pi sqrt(m / K) = 40 s), so the static
+  // offset is the centre of the oscillation: the mean of its extremes over the last two periods.
+  double x_min = 1e300, x_max = -1e300, f_min = 1e300, f_max = -1e300;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    if (k < 2000) continue;
+    const StepRecord& r = sim.lastRecord();
+    x_min = std::min(x_min, r.position_m.x() - 500);
+    x_max = std::max(x_max, r.position_m.x() - 500);
+    f_min = std::min(f_min, r.mooring_force_N.x());
+    f_max = std::max(f_max, r.mooring_force_N.x());
+  }
+  CHECK(0.5 * (x_min + x_max) == Approx(F / K).epsilon(0.02));
+  CHECK(0.5 * (f_min + f_max) == Approx(-F).epsilon(0.02));
 }
 
 TEST_CASE("every built-in scenario validates and runs a few steps", "[scenarios][builtin]") {
