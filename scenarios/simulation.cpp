@@ -248,8 +248,7 @@ void Simulation::step() {
 
   // 7. Output.
   if (s.writer) {
-    stage[kOutput] = 0;
-    record_.stage_time_s = stage;
+    record_.stage_time_s = stage;   // this step's output time is recorded with the next step
     s.writer->writeStep(record_);
     if (s.writer->snapshotDue(w.step)) s.writer->writeSnapshot(w);
   }
@@ -310,7 +309,8 @@ void Simulation::checkDivergence() {
     why << "floe " << f.id(bad) << " has speed " << load3(v, bad).norm() << " m/s at position ("
         << p(bad, 0) << ", " << p(bad, 1) << ", " << p(bad, 2) << ") m; the limit is " << speed_limit_mps_ << " m/s";
   }
-  if (const RigidBody* vessel = stages_->world.bodies.empty() ? nullptr : (w.vessel >= 0 ? &w.bodies[static_cast<std::size_t>(w.vessel)] : nullptr)) {
+  if (w.vessel >= 0) {
+    const RigidBody* vessel = &w.bodies[static_cast<std::size_t>(w.vessel)];
     const double sp = vessel->velocity_mps.norm();
     if (!std::isfinite(sp) || sp > speed_limit_mps_ || !vessel->position_m.allFinite())
       why << "vessel has speed " << sp << " m/s; the limit is " << speed_limit_mps_ << " m/s";

@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libtbb-dev libtrilinos-kokkos-dev libembree-dev libcgal-dev libgmp-dev libmpfr-dev
   libhdf5-dev hdf5-tools catch2 libpugixml-dev libtinyobjloader-dev
   libopenmpi-dev openmpi-bin
-  python3-h5py python3-matplotlib python3-numpy
+  python3-h5py python3-matplotlib python3-numpy valgrind
 )
 missing=()
 for p in "${packages[@]}"; do
