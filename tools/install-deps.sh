@@ -8,6 +8,7 @@ packages=(
   libhdf5-dev hdf5-tools catch2 libpugixml-dev libtinyobjloader-dev
   libopenmpi-dev openmpi-bin
   python3-h5py python3-matplotlib python3-numpy valgrind
+  chromium
 )
 missing=()
 for p in "${packages[@]}"; do

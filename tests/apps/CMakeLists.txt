@@ -7,3 +7,8 @@ set_tests_properties(embedding.find_package PROPERTIES TIMEOUT 600 PASS_REGULAR_
 add_test(NAME test_sweep_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARGET_FILE:icetank>
          ${PROJECT_SOURCE_DIR}/tests/data/sweep ${CMAKE_CURRENT_BINARY_DIR}/sweep_work)
 set_tests_properties(test_sweep_cli PROPERTIES TIMEOUT 300)
+
+# The browser viewer in headless Chromium (needs the npm registry once for apps/viewer/node_modules).
+add_test(NAME viewer.headless_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:icetank> ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.headless_chromium PROPERTIES TIMEOUT 600)
