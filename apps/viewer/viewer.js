@@ -81,26 +81,73 @@ function buildTank(t) {
   camera.position.set(L / 2, -0.55 * L, 0.4 * L);
 }
 
+// The vessel's fluid mesh and its convex collision pieces, as two meshes; the "mesh" selector shows one.
+const vesselMaterials = [];
+function vesselMesh(pos, color) {
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
+  geo.computeVertexNormals();
+  const mat = new THREE.MeshStandardMaterial({ color, side: THREE.DoubleSide });
+  vesselMaterials.push(mat);
+  return new THREE.Mesh(geo, mat);
+}
+const vesselParts = { fluid: null, collision: null };
 function buildVessel() {
   if (!file.get("/vessel")) return;
   const tri = values(file, "/vessel/fluid_triangles");
-  const pos = [];
   if (tri && tri.length) {
-    const v = values(file, "/vessel/fluid_vertices_m");
+    const v = values(file, "/vessel/fluid_vertices_m"), pos = [];
     for (const k of tri) pos.push(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
-  } else {   // collision pieces: fan-triangulate every convex face
-    const v = values(file, "/vessel/piece_vertices_m"), pvo = values(file, "/vessel/piece_vertex_offset");
-    const fv = values(file, "/vessel/face_vertices"), fo = values(file, "/vessel/face_offset");
-    const pfo = values(file, "/vessel/piece_face_offset");
+    vesselParts.fluid = vesselMesh(pos, 0xe8e8e8);   // fluid meshes in white, as the paper's viewer
+  }
+  const v = values(file, "/vessel/piece_vertices_m"), pvo = values(file, "/vessel/piece_vertex_offset");
+  const fv = values(file, "/vessel/face_vertices"), fo = values(file, "/vessel/face_offset");
+  const pfo = values(file, "/vessel/piece_face_offset");
+  if (v && pvo && fv && fo && pfo) {   // collision pieces: fan-triangulate every convex face
+    const pos = [];
     for (let p = 0; p + 1 < pfo.length; ++p)
       for (let f = pfo[p]; f < pfo[p + 1]; ++f)
         for (let k = fo[f] + 1; k + 1 < fo[f + 1]; ++k)
           for (const c of [fv[fo[f]], fv[k], fv[k + 1]]) { const g = pvo[p] + c; pos.push(v[3 * g], v[3 * g + 1], v[3 * g + 2]); }
+    vesselParts.collision = vesselMesh(pos, 0xb22222);
   }
-  const geo = new THREE.BufferGeometry();
-  geo.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
-  geo.computeVertexNormals();
-  vessel.add(new THREE.Mesh(geo, new THREE.MeshStandardMaterial({ color: 0xb22222, side: THREE.DoubleSide })));
+  for (const m of [vesselParts.fluid, vesselParts.collision]) if (m) vessel.add(m);
+  applyDisplayOptions();
+}
+
+// Solid or wireframe; fluid or collision mesh of the vessel (falls back to the one the file has).
+function applyDisplayOptions() {
+  const wire = $("style").value === "wireframe";
+  floeMaterial.wireframe = wire;
+  for (const m of vesselMaterials) m.wireframe = wire;
+  const want = $("mesh").value;
+  const shown = vesselParts[want] ? want : (vesselParts.fluid ? "fluid" : "collision");
+  for (const k of ["fluid", "collision"]) if (vesselParts[k]) vesselParts[k].visible = k === shown;
+}
+
+// The water plane z = 0, translucent, over the tank.
+function buildWater(t) {
+  if (!(t.length_m > 0)) return;
+  const m = new THREE.Mesh(new THREE.PlaneGeometry(t.length_m, t.width_m),
+                           new THREE.MeshBasicMaterial({ color: 0x1f5f8b, transparent: true, opacity: 0.25,
+                                                         side: THREE.DoubleSide, depthWrite: false }));
+  m.position.set(t.length_m / 2, 0, -0.001);
+  scene.add(m);
+}
+
+// Mean wall time per step of each stage (/timings), shown beside the scene.
+function stageTimings() {
+  const g = file.get("/timings");
+  if (!g) return "";
+  const parts = [];
+  for (const name of g.keys()) {
+    const v = values(file, "/timings/" + name);
+    if (!v || !v.length) continue;
+    let sum = 0;
+    for (const x of v) sum += x;
+    parts.push(`${name.replace(/_s$/, "")} ${(1e3 * sum / v.length).toFixed(2)} ms`);
+  }
+  return parts.length ? "stage timings per step: " + parts.join(", ") : "";
 }
 
 // The floes of snapshot i as one triangle mesh (fan triangulation: exact for convex outlines).
@@ -218,7 +265,11 @@ async function main() {
   }).sort((a, b) => a.step - b.step);
   state.snapshotCount = snapshots.length;
   const tank = file.get("/tank");
-  if (tank) buildTank({ length_m: attr(tank, "length_m"), width_m: attr(tank, "width_m"), depth_m: attr(tank, "depth_m") });
+  if (tank) {
+    const t = { length_m: attr(tank, "length_m"), width_m: attr(tank, "width_m"), depth_m: attr(tank, "depth_m") };
+    buildTank(t);
+    buildWater(t);
+  }
   buildVessel();
   const t = values(file, "/timeseries/time_s"), f = values(file, "/timeseries/contact_force_N");
   if (t && f) series = { t, f };
@@ -228,6 +279,8 @@ async function main() {
   $("back").addEventListener("click", () => { setPlaying(false); showSnapshot(state.snapshotIndex - 1); });
   $("next").addEventListener("click", () => { setPlaying(false); showSnapshot(state.snapshotIndex + 1); });
   $("color").addEventListener("change", () => showSnapshot(state.snapshotIndex));
+  $("style").addEventListener("change", applyDisplayOptions);
+  $("mesh").addEventListener("change", applyDisplayOptions);
   window.addEventListener("keydown", (e) => {
     if (e.key === " ") setPlaying(!state.playing);
     if (e.key === "ArrowRight") showSnapshot(state.snapshotIndex + 1);
@@ -236,6 +289,7 @@ async function main() {
   resize();
   if (snapshots.length) showSnapshot(0);
   $("status").textContent = `${url}: ${snapshots.length} snapshots, ${t ? t.length : 0} steps`;
+  $("timings").textContent = stageTimings();
   state.ready = true;
   requestAnimationFrame(animate);
 }
