@@ -28,11 +28,7 @@ void storeWorldInertia(const S& s, std::int64_t i, const Eigen::Matrix3d& R, con
 
 }  // namespace
 
-void SolverBodies::gather(const World& world, double dt_s) {
-  floes = world.floes.size();
-  rigid = static_cast<std::int64_t>(world.bodies.size());
-  copies = 0;
-  const std::int64_t n = floes + rigid;
+void SolverBodies::growRows(std::int64_t n) {
   growTo(x_m, n);
   growTo(v_mps, n);
   growTo(w_radps, n);
@@ -41,6 +37,14 @@ void SolverBodies::gather(const World& world, double dt_s) {
   growTo(dynamic, n);
   growTo(dv_load_mps, n);
   growTo(dw_load_radps, n);
+}
+
+void SolverBodies::gather(const World& world, double dt_s) {
+  floes = world.floes.size();
+  rigid = static_cast<std::int64_t>(world.bodies.size());
+  copies = 0;
+  const std::int64_t n = floes + rigid;
+  growRows(n);
 
   const FloeBuffers& f = world.floes;
   const auto fx = f.position_m, fv = f.velocity_mps, fw = f.angular_velocity_radps;
@@ -84,14 +88,7 @@ void SolverBodies::gather(const World& world, double dt_s) {
 void SolverBodies::makeCopies(std::int64_t of, std::int64_t k) {
   copies = k;
   const std::int64_t n = floes + rigid + k;
-  growTo(x_m, n);
-  growTo(v_mps, n);
-  growTo(w_radps, n);
-  growTo(inv_mass_perkg, n);
-  growTo(inv_inertia_perkgm2, n);
-  growTo(dynamic, n);
-  growTo(dv_load_mps, n);
-  growTo(dw_load_radps, n);
+  growRows(n);
   const double scale = static_cast<double>(k);
   for (std::int64_t c = floes + rigid; c < n; ++c) {
     for (int j = 0; j < 3; ++j) {

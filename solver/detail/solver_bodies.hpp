@@ -45,6 +45,8 @@ struct SolverBodies {
   // Appends `k` copies of body `of` whose inverse mass and inertia are k times the body's (mass splitting,
   // Tonge et al. 2012): each copy carries 1/k of the mass, so averaging their velocities is exact.
   void makeCopies(std::int64_t of, std::int64_t k);
+  // Grows every per-body column to at least n rows (keeps contents; no reallocation once sizes settle).
+  void growRows(std::int64_t n);
   // Averages the copies' velocities (in v, w: the real or the pseudo velocities) into body `of` and resets
   // every copy to the average.
   void averageCopies(std::int64_t of, const Vec3Buffer& v, const Vec3Buffer& w) const;
