@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace icetank {
 
@@ -21,6 +22,22 @@ inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, con
   return alo.x() <= bhi.x() && blo.x() <= ahi.x() && alo.y() <= bhi.y() && blo.y() <= ahi.y() &&
          alo.z() <= bhi.z() && blo.z() <= ahi.z();
 }
+
+// Outward rounding to float: the float box contains the double box, so a float test never misses a pair.
+// The conversion errs by at most half a float ulp (|f| 2^-24); moving by |f| 2^-22 (rounded, still more than
+// 1.5 ulp) plus the smallest normal float covers it without a branch.
+inline float floatBelow(double x) {
+  const auto f = static_cast<float>(x);
+  return f - (std::abs(f) * 2.384185791015625e-7f + std::numeric_limits<float>::min());
+}
+inline float floatAbove(double x) {
+  const auto f = static_cast<float>(x);
+  return f + (std::abs(f) * 2.384185791015625e-7f + std::numeric_limits<float>::min());
+}
+
+// Floes per chunk of the pair search: each chunk collects its pairs in its own buffer (one pass, no count
+// pass), and the buffers are concatenated in chunk order.
+constexpr Index kFloesPerChunk = 1024;
 
 // Pairs of one floe are found in cell order; a short insertion sort puts them in b order.
 void sortSegment(BodyPair* p, std::int64_t n) {
@@ -167,18 +184,18 @@ void BroadPhase::buildCells(const World& world) {
     for (Index i = 0; i < n; ++i)
       if (!is_big_[static_cast<std::size_t>(i)]) ++cell_begin_[cell_of[i] + 1];
     for (std::size_t c = 0; c < n_cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
-    counts_.assign(n_cells, 0);   // reused as fill cursors here; recomputed per floe later
+    cursor_.assign(n_cells, 0);
     for (Index i = 0; i < n; ++i) {
       if (is_big_[static_cast<std::size_t>(i)]) continue;
       const std::uint64_t c = cell_of[i];
-      entries_[static_cast<std::size_t>(cell_begin_[c] + counts_[c]++)] = {c, static_cast<std::uint32_t>(i)};
+      entries_[static_cast<std::size_t>(cell_begin_[c] + cursor_[c]++)] = makeEntry(c, i, lo, hi);
     }
     return;
   }
   // Sparse grid: sort (cell, floe) keys in parallel; keys are unique, so the order is deterministic.
   std::size_t w = 0;
   for (Index i = 0; i < n; ++i)
-    if (!is_big_[static_cast<std::size_t>(i)]) entries_[w++] = {cell_of[i], static_cast<std::uint32_t>(i)};
+    if (!is_big_[static_cast<std::size_t>(i)]) entries_[w++] = makeEntry(cell_of[i], i, lo, hi);
   tbb::parallel_sort(entries_.begin(), entries_.end(), [](const CellEntry& x, const CellEntry& y) {
     return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe;
   });
@@ -191,6 +208,18 @@ void BroadPhase::buildCells(const World& world) {
     }
   }
   cell_key_begin_.push_back(static_cast<std::int64_t>(entries_.size()));
+}
+
+template <class BoxView>
+BroadPhase::CellEntry BroadPhase::makeEntry(std::uint64_t cell, std::int64_t i, const BoxView& lo, const BoxView& hi) {
+  CellEntry e;
+  e.cell = cell;
+  e.floe = static_cast<std::uint32_t>(i);
+  e.min_x = floatBelow(lo(i, 0));
+  e.min_y = floatBelow(lo(i, 1));
+  e.max_x = floatAbove(hi(i, 0));
+  e.max_y = floatAbove(hi(i, 1));
+  return e;
 }
 
 bool BroadPhase::cellRange(std::uint64_t cell, std::int64_t& begin, std::int64_t& end) const {
@@ -211,8 +240,9 @@ template <class Emit>
 void BroadPhase::queryGrid(const World& world, const Eigen::Vector3d& qlo, const Eigen::Vector3d& qhi,
                            const Emit& emit) const {
   if (entries_.empty()) return;
-  const auto lo = world.floes.aabb_min_m;
-  const auto hi = world.floes.aabb_max_m;
+  // References, not View copies: a copy per query would touch the Views' reference counts per floe.
+  const auto& lo = world.floes.aabb_min_m;
+  const auto& hi = world.floes.aabb_max_m;
   // Centres of small floes that can overlap the query box lie within half a cell of it.
   const double half = 0.5 * cell_m_, inv_h = 1.0 / cell_m_;
   const auto clampX = [&](double x) {
@@ -232,8 +262,10 @@ void BroadPhase::queryGrid(const World& world, const Eigen::Vector3d& qlo, const
       std::int64_t b, e;
       if (!cellRange(static_cast<std::uint64_t>(iy * nx_ + ix), b, e)) continue;
       for (std::int64_t k = b; k < e; ++k) {
-        const std::uint32_t j = entries_[static_cast<std::size_t>(k)].floe;
-        if (overlaps(qlo, qhi, load3(lo, j), load3(hi, j))) emit(j);
+        // The entry's own float box first (contiguous, in cell order); the exact test only for survivors.
+        const CellEntry& c = entries_[static_cast<std::size_t>(k)];
+        if (c.min_x > qhi.x() || qlo.x() > c.max_x || c.min_y > qhi.y() || qlo.y() > c.max_y) continue;
+        if (overlaps(qlo, qhi, load3(lo, c.floe), load3(hi, c.floe))) emit(c.floe);
       }
     }
   }
@@ -243,30 +275,37 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   const Index n = world.floes.size();
   const auto lo = world.floes.aabb_min_m;
   const auto hi = world.floes.aabb_max_m;
-  counts_.assign(static_cast<std::size_t>(n), 0);
-  offsets_.resize(static_cast<std::size_t>(n) + 1);
-  const auto counts = counts_.data();
+  const Index n_chunks = (n + kFloesPerChunk - 1) / kFloesPerChunk;
+  if (static_cast<Index>(chunk_pairs_.size()) < n_chunks) chunk_pairs_.resize(static_cast<std::size_t>(n_chunks));
+  std::vector<BodyPair>* const chunks = chunk_pairs_.data();
   const auto is_big = is_big_.data();
-  // Count, scan, fill (Cabana style): each floe owns the pairs with higher-index partners.
-  parallelFor("icetank::broad_phase::count", n, [&](Index i) {
-    if (is_big[i]) return;
-    std::uint32_t c = 0;
-    queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) { c += j > i ? 1u : 0u; });
-    counts[i] = c;
+  // One pass: each floe owns the pairs with higher-index partners and appends them, sorted by b, to its
+  // chunk's buffer. Floes ascend within a chunk and chunks are concatenated in order, so the result is
+  // sorted by (a, b) whatever the chunking or the thread count. The buffers keep their capacity.
+  parallelForBlocks("icetank::broad_phase::pairs", n, kFloesPerChunk, [&](Index begin, Index end) {
+    std::vector<BodyPair>& buf = chunks[begin / kFloesPerChunk];
+    buf.clear();
+    for (Index i = begin; i < end; ++i) {
+      if (is_big[i]) continue;
+      const std::size_t first = buf.size();
+      queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) {
+        if (j > i) buf.push_back({floeHandle(i), floeHandle(j)});
+      });
+      sortSegment(buf.data() + first, static_cast<std::int64_t>(buf.size() - first));
+    }
   });
-  const std::int64_t total = exclusiveScan(counts, n, offsets_.data());
+  chunk_offsets_.resize(static_cast<std::size_t>(n_chunks) + 1);
+  std::int64_t total = 0;
+  for (Index c = 0; c < n_chunks; ++c) {
+    chunk_offsets_[static_cast<std::size_t>(c)] = total;
+    total += static_cast<std::int64_t>(chunks[c].size());
+  }
+  chunk_offsets_[static_cast<std::size_t>(n_chunks)] = total;
   out.resize(static_cast<std::size_t>(total));
-  const auto offsets = offsets_.data();
+  const std::int64_t* const offsets = chunk_offsets_.data();
   BodyPair* const dst = out.data();
-  parallelFor("icetank::broad_phase::fill", n, [&](Index i) {
-    if (is_big[i] || counts[i] == 0) return;
-    BodyPair* p = dst + offsets[i];
-    std::int64_t w = 0;
-    queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) {
-      if (j > i) p[w++] = {floeHandle(i), floeHandle(j)};
-    });
-    sortSegment(p, w);
-  });
+  parallelFor("icetank::broad_phase::gather", n_chunks,
+              [&](Index c) { std::copy(chunks[c].begin(), chunks[c].end(), dst + offsets[c]); });
 }
 
 void BroadPhase::largeBodyPairs(const World& world) {
@@ -337,13 +376,15 @@ void BroadPhase::findPairs(const World& world, std::vector<BodyPair>& pairs) {
 
 double BroadPhase::bytesPerFloe() const {
   if (n_floes_ == 0) return 0;
-  const double bytes =
+  double bytes =
       static_cast<double>(is_big_.capacity() * sizeof(std::uint8_t) + floe_cell_.capacity() * sizeof(std::uint64_t) +
                           entries_.capacity() * sizeof(CellEntry) + cell_begin_.capacity() * sizeof(std::int64_t) +
                           cell_keys_.capacity() * sizeof(std::uint64_t) +
                           cell_key_begin_.capacity() * sizeof(std::int64_t) +
-                          counts_.capacity() * sizeof(std::uint32_t) + offsets_.capacity() * sizeof(std::int64_t) +
+                          cursor_.capacity() * sizeof(std::uint32_t) +
+                          chunk_offsets_.capacity() * sizeof(std::int64_t) +
                           (main_.capacity() + extra_.capacity()) * sizeof(BodyPair));
+  for (const std::vector<BodyPair>& c : chunk_pairs_) bytes += static_cast<double>(c.capacity() * sizeof(BodyPair));
   return bytes / static_cast<double>(n_floes_);
 }
 

@@ -66,10 +66,15 @@ class BroadPhase {
   double bytesPerFloe() const;
 
  private:
+  // A small floe in the cell table, with its xy AABB rounded outwards to float: the query scans these
+  // contiguously and reads the exact double box only for the few that pass.
   struct CellEntry {
     std::uint64_t cell;
     std::uint32_t floe;
+    float min_x, min_y, max_x, max_y;
   };
+  template <class BoxView>
+  static CellEntry makeEntry(std::uint64_t cell, std::int64_t i, const BoxView& lo, const BoxView& hi);
   void chooseGrid(const World& world);
   void buildCells(const World& world);
   void floeFloePairs(const World& world, std::vector<BodyPair>& out);
@@ -92,8 +97,9 @@ class BroadPhase {
   std::vector<std::int64_t> cell_begin_;      // dense table: ncells + 1 offsets into entries_
   std::vector<std::uint64_t> cell_keys_;      // sorted table: unique cells ...
   std::vector<std::int64_t> cell_key_begin_;  // ... and their offsets (+1 sentinel)
-  std::vector<std::uint32_t> counts_;         // per floe: pairs found by its lower index
-  std::vector<std::int64_t> offsets_;         // exclusive scan of counts_
+  std::vector<std::uint32_t> cursor_;         // dense table: fill cursor per cell
+  std::vector<std::vector<BodyPair>> chunk_pairs_;   // per chunk of floes: its floe-floe pairs, sorted
+  std::vector<std::int64_t> chunk_offsets_;   // exclusive scan of the chunk sizes
   std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted
   std::vector<BodyPair> extra_;               // pairs involving big floes or rigid bodies
 };

@@ -1,6 +1,7 @@
 #include "kernels/fluid_forces.hpp"
 
 #include "kernels/buffer.hpp"
+#include "kernels/detail/floating_prism.hpp"
 #include "kernels/detail/submerged_faces.hpp"
 #include "kernels/parallel.hpp"
 
@@ -68,7 +69,7 @@ FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, c
 // Face sums of a prism (top, bottom, one quad per outline edge) cut by the water plane. `vertex(k)` gives
 // outline vertex k in the body frame; the outline is CCW seen from +z.
 template <class VertexAt>
-detail::SubmergedSums prismSums(const VertexAt& vertex, int n, double thickness_m, const BodyFrameSetup& b) {
+detail::SubmergedSums clippedPrismSums(const VertexAt& vertex, int n, double thickness_m, const BodyFrameSetup& b) {
   detail::SubmergedSums sums;
   const double hz = 0.5 * thickness_m;
   const Eigen::Vector3d& up = b.up_body;
@@ -97,6 +98,17 @@ detail::SubmergedSums prismSums(const VertexAt& vertex, int n, double thickness_
     sums.addFace(face, b.apex_body_m, b.flow_dir_body);
   }
   return sums;
+}
+
+// The closed form of a floating prism where it applies (kernels/detail/floating_prism.hpp), else the clip.
+template <class VertexAt>
+detail::SubmergedSums prismSums(const VertexAt& vertex, int n, double thickness_m, const detail::OutlineMoments& m,
+                                const BodyFrameSetup& b, PrismFluidPath path) {
+  detail::SubmergedSums sums;
+  if (path == PrismFluidPath::ClosedFormWhenFloating &&
+      detail::floatingPrismSums(vertex, n, thickness_m, m, b.up_body, b.com_height_m, b.flow_dir_body, sums))
+    return sums;
+  return clippedPrismSums(vertex, n, thickness_m, b);
 }
 
 template <class VertexAt>
@@ -164,12 +176,12 @@ FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env) {
 }
 
 FluidLoad computePrismFluidLoad(const Eigen::Vector2d* outline, int n, double thickness_m,
-                                const FluidBodyState& state, const Environment& env) {
+                                const FluidBodyState& state, const Environment& env, PrismFluidPath path) {
   const BodyFrameSetup b = setUp(state, env);
   const auto vertex = [&](int k) { return outline[k]; };
   FluidBodyState s = state;
   if (!(s.avg_length_m > 0)) s.avg_length_m = prismAverageLength(vertex, n, thickness_m);
-  return assemble(prismSums(vertex, n, thickness_m, b), b, s, env);
+  return assemble(prismSums(vertex, n, thickness_m, detail::outlineMoments(vertex, n), b, path), b, s, env);
 }
 
 namespace {
@@ -181,12 +193,14 @@ struct FloeFluidViews {
   Buffer<std::uint32_t> voff;
   Vec2Buffer verts;
   Buffer<double> thick, area, mass;
+  Kokkos::View<double* [6]> moments;
 
   explicit FloeFluidViews(const FloeBuffers& f)
       : pos(f.position_m), vel(f.velocity_mps), omega(f.angular_velocity_radps), ori(f.orientation),
-        voff(f.vertex_offset), verts(f.vertices_m), thick(f.thickness_m), area(f.area_m2), mass(f.mass_kg) {}
+        voff(f.vertex_offset), verts(f.vertices_m), thick(f.thickness_m), area(f.area_m2), mass(f.mass_kg),
+        moments(f.waterplane_moments) {}
 
-  FluidLoad load(Index i, const Environment& env) const {
+  FluidLoad load(Index i, const Environment& env, PrismFluidPath path) const {
     const std::uint32_t begin = voff(i);
     const int nv = static_cast<int>(voff(i + 1) - begin);
     const auto vertex = [&](int k) { return Eigen::Vector2d(verts(begin + k, 0), verts(begin + k, 1)); };
@@ -198,18 +212,27 @@ struct FloeFluidViews {
     s.angular_velocity_radps = load3(omega, i);
     s.mass_kg = mass(i);
     s.total_volume_m3 = area(i) * h;
-    s.avg_length_m = prismAverageLength(vertex, nv, h);
+    s.avg_length_m = moments(i, 5);
+    // The floe's body frame is its outline's centroid and principal axes: Sx = Sy = Ixy = 0.
+    detail::OutlineMoments m;
+    m.area_m2 = area(i);
+    m.ixx_m4 = moments(i, 0);
+    m.iyy_m4 = moments(i, 1);
+    m.perimeter_m = moments(i, 2);
+    m.lx_m2 = moments(i, 3);
+    m.ly_m2 = moments(i, 4);
     const BodyFrameSetup b = setUp(s, env);
-    return assemble(prismSums(vertex, nv, h, b), b, s, env);
+    return assemble(prismSums(vertex, nv, h, m, b, path), b, s, env);
   }
 };
 }  // namespace
 
-FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env) {
-  return FloeFluidViews(floes).load(i, env);
+FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env, PrismFluidPath path) {
+  return FloeFluidViews(floes).load(i, env, path);
 }
 
-void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials) {
+void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials,
+                              PrismFluidPath path) {
   const Index n = floes.size();
   const auto material = floes.material;
   const std::size_t n_materials = materials.size();
@@ -234,7 +257,7 @@ void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const 
     Eigen::Vector3d f = mass(i) * e.gravity_mps2;
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
     if (pos(i, 2) - radius(i) < 0.0) {   // else entirely above the water: gravity only
-      const FluidLoad load = views.load(i, e);
+      const FluidLoad load = views.load(i, e, path);
       f += load.force_N;
       tau += load.torque_Nm;
     }

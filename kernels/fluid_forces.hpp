@@ -18,9 +18,11 @@
 // consistent). As in the paper, the faces are projected on the direction û of the centre-of-mass velocity
 // relative to the water, which keeps this a single pass over the faces.
 //
-// Floes take a fast path without any triangle mesh: the prism's top, bottom and side faces are clipped
-// directly from the polygon outline (exact for tilted prisms and for cuts through the top or bottom face).
-// A floe and a box mesh of the same shape give the same loads to round-off (tests/kernels/test_fluid_*).
+// Floes take a fast path without any triangle mesh: while the water plane crosses every vertical edge (a
+// floating floe, the usual state) the sums are closed-form integrals over the outline
+// (kernels/detail/floating_prism.hpp); otherwise the prism's top, bottom and side faces are clipped directly
+// from the polygon outline (exact for tilted prisms and for cuts through the top or bottom face). A floe and
+// a box mesh of the same shape give the same loads to round-off (tests/kernels/test_fluid_*).
 #include "kernels/geometry/triangle_mesh.hpp"
 #include "kernels/world/floes.hpp"
 #include "kernels/world/rigid_body.hpp"
@@ -58,6 +60,10 @@ struct FluidBodyState {
   double avg_length_m = 0;                 // l_avg = (dx + dy + dz) / 3 of the body-frame bounding box
 };
 
+// How a prism's submerged sums are computed: the closed form where it applies (default), or always the face
+// clip (the reference, for tests and for the benchmark's baseline). Both are exact; they differ by round-off.
+enum class PrismFluidPath { ClosedFormWhenFloating, AlwaysClip };
+
 // Sec. 5.3.1 for a rigid body with a closed fluid mesh (body frame). Uses the body's cached
 // fluid_mesh_volume_m3 and fluid_mesh_avg_length_m, or computes them when they are zero.
 // A body without a fluid mesh gets a zero load.
@@ -68,16 +74,19 @@ FluidLoad computeMeshFluidLoad(const TriangleMesh& mesh_body_m, const FluidBodyS
 
 // The same for a prism: CCW polygon (body frame, about the prism centre) extruded from z = -h/2 to +h/2.
 FluidLoad computePrismFluidLoad(const Eigen::Vector2d* outline_body_m, int n_vertices, double thickness_m,
-                                const FluidBodyState& state, const Environment& env);
+                                const FluidBodyState& state, const Environment& env,
+                                PrismFluidPath path = PrismFluidPath::ClosedFormWhenFloating);
 
 // The fluid load of floe i from the floe buffers (the scalar version of the kernel below, for tests and
 // diagnostics).
-FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env);
+FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env,
+                                PrismFluidPath path = PrismFluidPath::ClosedFormWhenFloating);
 
 // Parallel kernel "icetank::fluid::floes": ADDS gravity m g and the fluid load of every floe to force_N and
 // torque_Nm. `materials` must hold every floe's material index (checked; std::invalid_argument otherwise);
 // the mass comes from the floe buffers, which derived it from the floe's density on append.
-void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials);
+void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials,
+                              PrismFluidPath path = PrismFluidPath::ClosedFormWhenFloating);
 
 // Enclosed volume [m^3] of a closed, outward-wound mesh (signed tetrahedra; negative if wound inward).
 double meshVolume(const TriangleMesh& mesh);

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace icetank {
@@ -38,7 +39,15 @@ Eigen::Vector3d implicitGyroscopicStep(const Eigen::Vector3d& I, const Eigen::Ve
   const Eigen::Vector3d Iw = I.cwiseProduct(w1);
   const Eigen::Vector3d f = dt * (w1.cross(Iw) - tau);
   const Eigen::Matrix3d J = Eigen::Matrix3d(I.asDiagonal()) + dt * (skew(w1) * I.asDiagonal() - skew(Iw));
-  return w1 - J.partialPivLu().solve(f);
+  // J x = f by the adjugate (x = (r1 x r2, r2 x r0, r0 x r1) f / det, r_k the rows of J): a few dozen flops
+  // where a pivoted LU costs several times more, and J = I + O(dt |w|) is far from singular at any step
+  // the integrator is stable for. A badly conditioned J (a body spinning at |w| dt ~ 1) takes the LU.
+  const Eigen::Vector3d r0 = J.row(0).transpose(), r1 = J.row(1).transpose(), r2 = J.row(2).transpose();
+  const Eigen::Vector3d c0 = r1.cross(r2), c1 = r2.cross(r0), c2 = r0.cross(r1);
+  const double det = r0.dot(c0);
+  const double scale = r0.norm() * r1.norm() * r2.norm();
+  if (!(std::abs(det) > 1e-6 * scale)) return w1 - J.partialPivLu().solve(f);
+  return w1 - (c0 * f.x() + c1 * f.y() + c2 * f.z()) / det;
 }
 
 Eigen::Quaterniond advanceOrientation(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {

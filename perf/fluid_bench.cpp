@@ -1,6 +1,7 @@
 // Benchmark of the fluid stage (Metrikin Sec. 5.3.1): the fused gravity + fluid kernel over 10^5 floes at 1
-// and 2 threads (ratio against the 1-thread baseline in the same process), and the mesh fluid load of a ship
-// hull. Prints one machine-readable line per measurement.
+// and 2 threads, by the face clip and by the floating-prism closed form (ratios against the 1-thread run and
+// against the clip, in the same process; the hashes differ by round-off only), and the mesh fluid load of a
+// ship hull. Prints one machine-readable line per measurement.
 #include "kernels/fluid_forces.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
@@ -73,25 +74,33 @@ int main(int argc, char** argv) {
   Environment env;
   env.current_mps = Eigen::Vector3d(0.2, 0.1, 0);
   const std::vector<IceMaterial> materials{IceMaterial{}};
+  // Baseline in the same process: the general face clip (PrismFluidPath::AlwaysClip) against the default
+  // closed form for floating floes, at 1 and 2 threads.
   double baseline_ms = 0;
-  for (int threads : {1, 2}) {
-    runtime.setThreads(threads);
-    applyFloeGravityAndFluid(floes, env, materials);   // warm-up
-    double best = 1e300;
-    std::uint64_t hash = 0;
-    for (int r = 0; r < reps; ++r) {
-      for (std::int64_t i = 0; i < floes.size(); ++i)
-        for (int c = 0; c < 3; ++c) floes.force_N(i, c) = floes.torque_Nm(i, c) = 0;
-      const double t0 = nowSeconds();
-      applyFloeGravityAndFluid(floes, env, materials);
-      best = std::min(best, nowSeconds() - t0);
-      hash = hashLoads(floes);
+  double clip_ms[3] = {0, 0, 0};
+  for (const PrismFluidPath path : {PrismFluidPath::AlwaysClip, PrismFluidPath::ClosedFormWhenFloating}) {
+    for (int threads : {1, 2}) {
+      runtime.setThreads(threads);
+      applyFloeGravityAndFluid(floes, env, materials, path);   // warm-up
+      double best = 1e300;
+      std::uint64_t hash = 0;
+      for (int r = 0; r < reps; ++r) {
+        for (std::int64_t i = 0; i < floes.size(); ++i)
+          for (int c = 0; c < 3; ++c) floes.force_N(i, c) = floes.torque_Nm(i, c) = 0;
+        const double t0 = nowSeconds();
+        applyFloeGravityAndFluid(floes, env, materials, path);
+        best = std::min(best, nowSeconds() - t0);
+        hash = hashLoads(floes);
+      }
+      const double ms = 1e3 * best;
+      const bool clip = path == PrismFluidPath::AlwaysClip;
+      if (threads == 1) baseline_ms = ms;
+      if (clip) clip_ms[threads] = ms;
+      std::printf("stage=fluid_floes path=%s floes=%d threads=%d ms_per_step=%.3f floes_steps_per_s=%.3g "
+                  "bytes_per_floe=%.0f speedup_vs_1_thread=%.2f speedup_vs_clip=%.2f hash=0x%016llx\n",
+                  clip ? "clip" : "closed_form", n, threads, ms, n / best, floes.bytesPerFloe(), baseline_ms / ms,
+                  clip_ms[threads] / ms, static_cast<unsigned long long>(hash));
     }
-    const double ms = 1e3 * best;
-    if (threads == 1) baseline_ms = ms;
-    std::printf("stage=fluid_floes floes=%d threads=%d ms_per_step=%.3f floes_steps_per_s=%.3g bytes_per_floe=%.0f "
-                "speedup_vs_1_thread=%.2f hash=0x%016llx\n",
-                n, threads, ms, n / best, floes.bytesPerFloe(), baseline_ms / ms, static_cast<unsigned long long>(hash));
   }
 
   const HullMeshes ship = makeShipHull(100, 20, 7, 12, 25, 30);

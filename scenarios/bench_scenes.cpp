@@ -18,8 +18,17 @@ constexpr double kWaterDensity_kgpm3 = 1025.0;
 // A convex polygon with 5-10 vertices inside the convex quadrilateral q (CCW): c of its corners (1..4) are
 // chamfered, r of the chamfers (0..2) are rounded by a middle point pushed towards the corner. A point in
 // the triangle of a chord and its corner keeps the outline convex.
+// Vertex count of a chamfered quad: the first draw of its generator (so it can be known without building it).
+int chamferedVertexCount(CounterRng& rng) { return rng.integer(5, 10); }
+
+// Vertex count of floe k of makeBenchmarkFloes (the first draw of its CounterRng, see below).
+std::int64_t benchmarkFloeVertexCount(std::uint64_t seed, std::int64_t k) {
+  CounterRng rng(seed, RandomStream::IceField, 3, static_cast<std::uint64_t>(k));
+  return chamferedVertexCount(rng);
+}
+
 Polygon2 chamferedQuad(const Eigen::Vector2d q[4], CounterRng& rng) {
-  const int m = rng.integer(5, 10);
+  const int m = chamferedVertexCount(rng);
   const int c = std::min(4, m - 4), r = m - 4 - c;
   const int first = rng.integer(0, 3);
   Polygon2 p;
@@ -56,9 +65,17 @@ Eigen::Vector2d floeMax(const World& w) {
 
 std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentration, double floe_min_m,
                                          double floe_max_m, double thickness_m, std::uint64_t seed) {
+  return makeBenchmarkFloes(n_floes, concentration, floe_min_m, floe_max_m, thickness_m, seed, 0, n_floes);
+}
+
+std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentration, double floe_min_m,
+                                         double floe_max_m, double thickness_m, std::uint64_t seed,
+                                         std::int64_t first, std::int64_t count) {
   if (n_floes < 0 || !(concentration > 0 && concentration <= 1) || !(floe_min_m > 0) ||
       !(floe_max_m >= floe_min_m) || !(thickness_m > 0))
     throw std::invalid_argument("makeBenchmarkFloes: need n >= 0, 0 < concentration <= 1, 0 < d_min <= d_max, h > 0");
+  if (first < 0 || count < 0 || first + count > n_floes)
+    throw std::invalid_argument("makeBenchmarkFloes: the range [first, first + count) must lie in [0, n)");
   // A tensor grid with column widths and row heights uniform in [d_min, d_max]; its nodes are jittered by up
   // to 0.2 d_min (cells stay convex), each cell holds one chamfered quadrilateral shrunk about its centroid
   // until floe area / cell area is the concentration. Shrunk cells stay inside their own cells: no overlaps.
@@ -79,8 +96,8 @@ std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentrat
     return Eigen::Vector2d(xs[static_cast<std::size_t>(i)] + rng.uniform(-jitter, jitter),
                            ys[static_cast<std::size_t>(j)] + rng.uniform(-jitter, jitter));
   };
-  std::vector<FloeSpec> specs(static_cast<std::size_t>(n_floes));
-  for (std::int64_t k = 0; k < n_floes; ++k) {
+  std::vector<FloeSpec> specs(static_cast<std::size_t>(count));
+  for (std::int64_t k = first; k < first + count; ++k) {
     const std::int64_t i = k % cols, j = k / cols;
     const Eigen::Vector2d quad[4] = {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
     CounterRng rng(seed, RandomStream::IceField, 3, static_cast<std::uint64_t>(k));
@@ -88,7 +105,7 @@ std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentrat
     const double cell_area = signedArea(Polygon2(quad, quad + 4));
     const double f = std::min(0.98, std::sqrt(concentration * cell_area / signedArea(poly)));
     const Eigen::Vector2d c = centroid(poly);
-    FloeSpec& s = specs[static_cast<std::size_t>(k)];
+    FloeSpec& s = specs[static_cast<std::size_t>(k - first)];
     s.outline_world_m.reserve(poly.size());
     for (const auto& v : poly) s.outline_world_m.push_back(c + f * (v - c));
     s.thickness_m = thickness_m;
@@ -123,7 +140,17 @@ void addTankWalls(World& world, const Eigen::Vector2d& min_m, const Eigen::Vecto
 World makeBenchmarkField(std::int64_t n_floes, double concentration, double floe_min_m, double floe_max_m,
                          double thickness_m, std::uint64_t seed) {
   World world;
-  world.floes.append(makeBenchmarkFloes(n_floes, concentration, floe_min_m, floe_max_m, thickness_m, seed));
+  // In slices, into buffers reserved once: the specs (one heap outline each) never exist for the whole field
+  // at once, so set-up does not raise the peak memory above the simulation's own (10^6 floes).
+  constexpr std::int64_t kSlice = 1 << 16;
+  std::int64_t n_vertices = 0;
+  for (std::int64_t k = 0; k < n_floes; ++k) n_vertices += benchmarkFloeVertexCount(seed, k);
+  world.floes.reserve(n_floes, n_vertices);
+  for (std::int64_t first = 0; first < n_floes; first += kSlice) {
+    const std::int64_t count = std::min(kSlice, n_floes - first);
+    world.floes.append(makeBenchmarkFloes(n_floes, concentration, floe_min_m, floe_max_m, thickness_m, seed,
+                                          first, count));
+  }
   Eigen::Vector2d lo(0, 0), hi(1, 1);
   if (world.floes.size() > 0) {
     lo = floeMin(world);

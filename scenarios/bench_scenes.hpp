@@ -18,6 +18,10 @@ namespace icetank {
 // stream IceField).
 std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentration, double floe_min_m,
                                          double floe_max_m, double thickness_m, std::uint64_t seed);
+// Floes [first, first + count) of the same field (the same specs as the whole call gives for them).
+std::vector<FloeSpec> makeBenchmarkFloes(std::int64_t n_floes, double concentration, double floe_min_m,
+                                         double floe_max_m, double thickness_m, std::uint64_t seed,
+                                         std::int64_t first, std::int64_t count);
 
 // World with the floes of makeBenchmarkFloes, default environment and four static tank walls around them
 // (a berth of kVesselBerth_m on the -x side for the vessel of addBoxVessel).

@@ -33,7 +33,12 @@ double maxOf(double a, double b) { return a > b ? a : b; }
 
 void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::vector<PrismaticJoint>& joints,
                             const SolverSettings& settings, double dt_s) {
-  bodies_.gather(world, dt_s);
+  joint_bodies_.clear();
+  for (const PrismaticJoint& j : joints) {
+    joint_bodies_.push_back(j.body_a);
+    joint_bodies_.push_back(j.body_b);
+  }
+  bodies_.gather(world, contacts, joint_bodies_, dt_s);
   buildManifolds(contacts, rows_);
   const std::int64_t nm = rows_.manifolds;
   vessel_index_ = world.vessel >= 0 ? bodies_.indexOf(rigidHandle(static_cast<std::size_t>(world.vessel))) : -1;

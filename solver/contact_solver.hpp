@@ -106,6 +106,7 @@ class ContactSolver {
   Colouring colouring_;
   std::int64_t vessel_index_ = -1;      // solver index of the vessel, -1 without one
   std::vector<std::int64_t> vessel_manifolds_;   // manifolds touching the dynamic vessel, ascending
+  std::vector<BodyHandle> joint_bodies_;         // both bodies of every joint, for the active set
   // Set by solveVelocities, consumed by correctPositions: the rows belong to these contacts.
   const ContactBuffers* prepared_for_ = nullptr;
   std::int64_t prepared_count_ = -1;

@@ -29,10 +29,12 @@ void applyPseudoVelocities(World& world, const SolverBodies& bodies, const Vec3B
   const auto x = f.position_m;
   const auto q = f.orientation;
   const auto dyn = bodies.dynamic;
-  parallelFor("icetank::solver::split_impulse_positions", bodies.floes, [=](Index i) {
-    if (!dyn(i)) return;
-    store3(x, i, load3(x, i) + dt_s * load3(pv, i));
-    storeQuat(q, i, rotate(loadQuat(q, i), load3(pw, i), dt_s));
+  const auto index = bodies.floe_index;
+  parallelFor("icetank::solver::split_impulse_positions", bodies.floes, [=](Index k) {
+    if (!dyn(k)) return;
+    const std::uint32_t i = index(k);
+    store3(x, i, load3(x, i) + dt_s * load3(pv, k));
+    storeQuat(q, i, rotate(loadQuat(q, i), load3(pw, k), dt_s));
   });
   for (std::int64_t j = 0; j < bodies.rigid; ++j) {
     const std::int64_t i = bodies.floes + j;

@@ -1,5 +1,6 @@
 #include "kernels/world/floes.hpp"
 
+#include "kernels/detail/floating_prism.hpp"
 #include "kernels/geometry/polygon.hpp"
 #include "kernels/parallel.hpp"
 
@@ -40,6 +41,7 @@ void forEachFloeColumn(FloeBuffers& b, F&& f) {
   f(b.inv_mass_perkg); f(b.inv_inertia_body_perkgm2); f(b.aabb_min_m); f(b.aabb_max_m);
   f(b.force_N); f(b.torque_Nm);
   f(b.thickness_m); f(b.area_m2); f(b.mass_kg); f(b.sigma_f_Pa); f(b.sigma_c_Pa); f(b.bounding_radius_m);
+  f(b.waterplane_moments);
   f(b.material); f(b.generation); f(b.flags); f(b.id); f(b.parent_id); f(b.birth_time_s);
 }
 
@@ -56,6 +58,15 @@ void FloeBuffers::reserveFloes(std::int64_t n) {
   forEachFloeColumn(*this, [&](auto& v) { growTo(v, cap); });
   growTo(vertex_offset, cap + 1);
   growTo(piece_offset, cap + 1);
+}
+
+void FloeBuffers::reserve(std::int64_t n_floes, std::int64_t n_vertices) {
+  if (n_floes > capacity()) {
+    forEachFloeColumn(*this, [&](auto& v) { growTo(v, n_floes); });
+    growTo(vertex_offset, n_floes + 1);
+    growTo(piece_offset, n_floes + 1);
+  }
+  growTo(vertices_m, n_vertices);
 }
 
 std::int64_t FloeBuffers::append(const std::vector<FloeSpec>& specs, double time_s) {
@@ -128,13 +139,25 @@ std::int64_t FloeBuffers::applyBatch(const FloeBatch& batch, double time_s) {
     const double ct = std::cos(mp.principal_angle_rad), st = std::sin(mp.principal_angle_rad);
     vertex_offset(i) = vw;
     double r2 = 0;
+    Eigen::Vector2d box_lo = Eigen::Vector2d::Constant(1e300), box_hi = Eigen::Vector2d::Constant(-1e300);
     for (const auto& p : outline) {
       const Eigen::Vector2d b = toBody(p, mp.centroid_m, ct, st);
       vertices_m(vw, 0) = b.x();
       vertices_m(vw, 1) = b.y();
       r2 = std::max(r2, b.squaredNorm());
+      box_lo = box_lo.cwiseMin(b);
+      box_hi = box_hi.cwiseMax(b);
       ++vw;
     }
+    const std::uint32_t first = vertex_offset(i);
+    const detail::OutlineMoments om = detail::outlineMoments(
+        [&](int k) { return load2(vertices_m, first + static_cast<std::uint32_t>(k)); }, static_cast<int>(vw - first));
+    waterplane_moments(i, 0) = om.ixx_m4;
+    waterplane_moments(i, 1) = om.iyy_m4;
+    waterplane_moments(i, 2) = om.perimeter_m;
+    waterplane_moments(i, 3) = om.lx_m2;
+    waterplane_moments(i, 4) = om.ly_m2;
+    waterplane_moments(i, 5) = ((box_hi - box_lo).sum() + s.thickness_m) / 3.0;
     piece_offset(i) = pw;
     for (const auto& piece : s.convex_pieces_world_m) {
       piece_vertex_offset(pw) = pvw;
@@ -205,15 +228,18 @@ void FloeBuffers::updateAabbs() {
     const Eigen::Quaterniond q = loadQuat(ori, i);
     const Eigen::Matrix3d R = q.toRotationMatrix();
     const Eigen::Vector3d c = load3(pos, i);
-    const Eigen::Vector3d half_z = R.col(2) * (0.5 * thick(i));
+    // The prism's corners are v +- half_z for every outline vertex v: bound the outline in the mid plane,
+    // then widen by |half_z| per axis (min(v - z, v + z) = v - |z|).
+    const Eigen::Vector3d half_z = (R.col(2) * (0.5 * thick(i))).cwiseAbs();
+    const Eigen::Vector3d ex = R.col(0), ey = R.col(1);
     Eigen::Vector3d mn = Eigen::Vector3d::Constant(1e300), mx = Eigen::Vector3d::Constant(-1e300);
     for (std::uint32_t k = voff(i); k < voff(i + 1); ++k) {
-      const Eigen::Vector3d v = c + R.col(0) * verts(k, 0) + R.col(1) * verts(k, 1);
-      mn = mn.cwiseMin(v - half_z).cwiseMin(v + half_z);
-      mx = mx.cwiseMax(v - half_z).cwiseMax(v + half_z);
+      const Eigen::Vector3d v = ex * verts(k, 0) + ey * verts(k, 1);
+      mn = mn.cwiseMin(v);
+      mx = mx.cwiseMax(v);
     }
-    store3(lo, i, mn);
-    store3(hi, i, mx);
+    store3(lo, i, c + mn - half_z);
+    store3(hi, i, c + mx + half_z);
   });
 }
 

@@ -81,6 +81,10 @@ struct FloeBuffers {
   Buffer<double> sigma_f_Pa{"floe.sigma_f_Pa", 0};
   Buffer<double> sigma_c_Pa{"floe.sigma_c_Pa", 0};
   Buffer<double> bounding_radius_m{"floe.bounding_radius_m", 0};  // of the prism about its centre
+  // Pose-independent outline moments for the fluid loads' closed form (kernels/detail/floating_prism.hpp),
+  // body frame: [0] ∫x² dA [m^4], [1] ∫y² dA [m^4], [2] perimeter [m], [3] ∮x ds, [4] ∮y ds [m^2],
+  // [5] l_avg = (dx + dy + h) / 3 of the body-frame box [m] (Sec. 5.3.1). ∫x, ∫y, ∫xy vanish in this frame.
+  Kokkos::View<double* [6]> waterplane_moments{"floe.waterplane_moments", 0};
   Buffer<std::uint16_t> material{"floe.material", 0};
   Buffer<std::uint16_t> generation{"floe.generation", 0};
   Buffer<std::uint32_t> flags{"floe.flags", 0};
@@ -96,6 +100,9 @@ struct FloeBuffers {
   // batch's order. New floes get ids nextId(), nextId()+1, ... Returns the number of floes afterwards.
   std::int64_t applyBatch(const FloeBatch& batch, double time_s);
 
+  // Capacity for n_floes floes with n_vertices outline vertices in all, so that set-up code appending a
+  // large field in slices neither reallocates nor over-allocates (never shrinks).
+  void reserve(std::int64_t n_floes, std::int64_t n_vertices);
   // Convenience for set-up code: appends floes (a batch with no removals).
   std::int64_t append(const std::vector<FloeSpec>& specs, double time_s = 0.0);
 

@@ -16,6 +16,7 @@
 #include "scenarios/simulation.hpp"
 
 #include <sys/resource.h>
+#include <unistd.h>
 #include <valgrind/callgrind.h>
 
 #include <chrono>
@@ -33,6 +34,18 @@ double cpuSeconds() {   // CPU time of all threads of the process [s]
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+// Resident set size of the process now [bytes] (/proc/self/statm), 0 if unreadable.
+double residentBytes() {
+  long pages = 0, resident_pages = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident_pages) != 2) resident_pages = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident_pages) * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+double g_rss_after_steps = 0;   // of the last runOnce, sampled before its simulation is destroyed
 
 struct Result {
   double ms_per_step = 0, cpu_ms_per_step = 0, bytes_per_floe = 0;
@@ -71,6 +84,7 @@ Result runOnce(std::int64_t floes, std::int64_t warmup, std::int64_t steps) {
   r.floes = sim.world().floes.size();
   r.contacts = sim.lastRecord().contacts;
   r.bytes_per_floe = sim.world().floes.bytesPerFloe();
+  g_rss_after_steps = residentBytes();
   return r;
 }
 
@@ -121,7 +135,12 @@ int main(int argc, char** argv) {
   }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("memory floes=%lld peak_rss_MiB=%.1f peak_rss_bytes_per_floe=%.0f\n", static_cast<long long>(floes),
-              static_cast<double>(ru.ru_maxrss) / 1024.0, 1024.0 * static_cast<double>(ru.ru_maxrss) / static_cast<double>(floes));
+  // Peak over the whole process (set-up included) and the resident set while the last simulation still
+  // existed, after its steps: what a running simulation holds (world, stage buffers, contacts).
+  std::printf("memory floes=%lld peak_rss_MiB=%.1f peak_rss_bytes_per_floe=%.0f rss_after_steps_MiB=%.1f "
+              "rss_after_steps_bytes_per_floe=%.0f\n",
+              static_cast<long long>(floes), static_cast<double>(ru.ru_maxrss) / 1024.0,
+              1024.0 * static_cast<double>(ru.ru_maxrss) / static_cast<double>(floes), g_rss_after_steps / 1048576.0,
+              g_rss_after_steps / static_cast<double>(floes));
   return 0;
 }

@@ -2,6 +2,8 @@
 
 #include "kernels/parallel.hpp"
 
+#include <algorithm>
+
 namespace icetank::solver_detail {
 
 namespace {
@@ -39,12 +41,49 @@ void SolverBodies::growRows(std::int64_t n) {
   growTo(dw_load_radps, n);
 }
 
-void SolverBodies::gather(const World& world, double dt_s) {
-  floes = world.floes.size();
+void SolverBodies::gather(const World& world, const ContactBuffers& contacts,
+                          const std::vector<BodyHandle>& joint_bodies, double dt_s) {
+  // Active floes, ascending, in O(N + C) parallel work: mark the floes of the contacts and joints in
+  // floe_slot (0/1), then compact the marks by a blocked scan (counts per fixed block, serial scan of the
+  // block counts, fill): the same order at any thread count.
+  const std::int64_t n_floes = world.floes.size();
+  growTo(floe_slot, n_floes);
+  const auto slot = floe_slot;
+  parallelFor("icetank::solver::active_clear", n_floes, [=](Index i) { slot(i) = 0; });
+  const auto ca = contacts.body_a, cb = contacts.body_b;
+  parallelFor("icetank::solver::active_mark", contacts.size(), [=](Index r) {
+    // Every writer stores the same value; relaxed atomic stores keep that race well defined.
+    for (const BodyHandle h : {ca(r), cb(r)})
+      if (!isRigid(h)) __atomic_store_n(&slot(static_cast<std::int64_t>(h)), 1, __ATOMIC_RELAXED);
+  });
+  for (const BodyHandle h : joint_bodies)
+    if (!isRigid(h)) slot(static_cast<std::int64_t>(h)) = 1;
+  constexpr Index kBlock = 4096;
+  const Index n_blocks = (n_floes + kBlock - 1) / kBlock;
+  block_offset_.assign(static_cast<std::size_t>(n_blocks) + 1, 0);
+  std::int64_t* const block_offset = block_offset_.data();
+  parallelForBlocks("icetank::solver::active_count", n_floes, kBlock, [=](Index b, Index e) {
+    std::int64_t c = 0;
+    for (Index i = b; i < e; ++i) c += slot(i);
+    block_offset[b / kBlock + 1] = c;
+  });
+  for (Index k = 0; k < n_blocks; ++k) block_offset[k + 1] += block_offset[k];
+
+  floes = block_offset[n_blocks];
   rigid = static_cast<std::int64_t>(world.bodies.size());
   copies = 0;
   const std::int64_t n = floes + rigid;
   growRows(n);
+  growTo(floe_index, floes);
+  const auto index = floe_index;
+  parallelForBlocks("icetank::solver::active_fill", n_floes, kBlock, [=](Index b, Index e) {
+    std::int64_t k = block_offset[b / kBlock];
+    for (Index i = b; i < e; ++i)
+      if (slot(i)) {
+        index(k) = static_cast<std::uint32_t>(i);
+        slot(i) = static_cast<std::int32_t>(k++);
+      }
+  });
 
   const FloeBuffers& f = world.floes;
   const auto fx = f.position_m, fv = f.velocity_mps, fw = f.angular_velocity_radps;
@@ -57,17 +96,18 @@ void SolverBodies::gather(const World& world, double dt_s) {
   const auto dyn = dynamic;
   const auto ff = f.force_N, ft = f.torque_Nm;
   const auto dvl = dv_load_mps, dwl = dw_load_radps;
-  parallelFor("icetank::solver::gather_floes", floes, [=](Index i) {
+  parallelFor("icetank::solver::gather_floes", floes, [=](Index k) {
+    const std::uint32_t i = index(k);
     for (int c = 0; c < 3; ++c) {
-      x(i, c) = fx(i, c);
-      v(i, c) = fv(i, c);
-      w(i, c) = fw(i, c);
+      x(k, c) = fx(i, c);
+      v(k, c) = fv(i, c);
+      w(k, c) = fw(i, c);
     }
-    im(i) = fim(i);
-    dyn(i) = fim(i) > 0 ? 1 : 0;
-    storeWorldInertia(ii, i, loadQuat(fq, i).toRotationMatrix(), load3(fii, i));
-    store3(dvl, i, (dt_s * fim(i)) * load3(ff, i));
-    store3(dwl, i, dt_s * symMul(ii, i, load3(ft, i)));
+    im(k) = fim(i);
+    dyn(k) = fim(i) > 0 ? 1 : 0;
+    storeWorldInertia(ii, k, loadQuat(fq, i).toRotationMatrix(), load3(fii, i));
+    store3(dvl, k, (dt_s * fim(i)) * load3(ff, i));
+    store3(dwl, k, dt_s * symMul(ii, k, load3(ft, i)));
   });
   for (std::int64_t j = 0; j < rigid; ++j) {
     const RigidBody& b = world.bodies[static_cast<std::size_t>(j)];
@@ -128,11 +168,13 @@ void SolverBodies::scatterVelocities(World& world) const {
   const auto fv = f.velocity_mps, fw = f.angular_velocity_radps;
   const auto v = v_mps, w = w_radps;
   const auto dyn = dynamic;
-  parallelFor("icetank::solver::scatter_floes", floes, [=](Index i) {
-    if (!dyn(i)) return;
+  const auto index = floe_index;
+  parallelFor("icetank::solver::scatter_floes", floes, [=](Index k) {
+    if (!dyn(k)) return;
+    const std::uint32_t i = index(k);
     for (int c = 0; c < 3; ++c) {
-      fv(i, c) = v(i, c);
-      fw(i, c) = w(i, c);
+      fv(i, c) = v(k, c);
+      fw(i, c) = w(k, c);
     }
   });
   for (std::int64_t j = 0; j < rigid; ++j) {

@@ -1,17 +1,23 @@
 #pragma once
-// The solver's own copy of the bodies it touches: one flat index space for floes and rigid bodies, with the
-// world-frame inverse inertia precomputed once per step (Metrikin Sec. 5.4: I_i = R I_body R^T, so
-// I_i^-1 = R diag(inv_I_body) R^T). Gathered at the start of the solve, scattered back at its end.
+// The solver's own copy of the bodies it touches: one flat index space for the floes in contact and the rigid
+// bodies, with the world-frame inverse inertia precomputed once per step (Metrikin Sec. 5.4:
+// I_i = R I_body R^T, so I_i^-1 = R diag(inv_I_body) R^T). Gathered at the start of the solve, scattered back
+// at its end.
 //
-// Index space: floe i -> i; rigid body j -> floes + j; mass-splitting copies of the vessel follow after
-// (floes + rigid + k). Static and kinematic bodies carry zero inverse mass and `dynamic == 0`; the solve
-// never writes to them, so many constraints of one colour may read the same wall or carriage at once.
+// Only floes that appear in a contact (or a joint) are gathered: in a field of 10^6 floes most touch nothing
+// in a given step, and a solver that copies every body (as Bullet does) pays for all of them in time and in
+// memory. Index space: the k-th active floe (ascending floe index) -> k; rigid body j -> floes + j;
+// mass-splitting copies of the vessel follow after (floes + rigid + k). Static and kinematic bodies carry zero
+// inverse mass and `dynamic == 0`; the solve never writes to them, so many constraints of one colour may read
+// the same wall or carriage at once.
+#include "collision/contacts.hpp"
 #include "kernels/buffer.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <vector>
 
 namespace icetank::solver_detail {
 
@@ -28,20 +34,25 @@ struct SolverBodies {
   // the step is v - dv_load (friction's stick test, Sec. 5.4).
   Vec3Buffer dv_load_mps{"solver.body.dv_load_mps", 0};
   Vec3Buffer dw_load_radps{"solver.body.dw_load_radps", 0};
-  std::int64_t floes = 0;    // floe count of the world at gather time
+  Buffer<std::uint32_t> floe_index{"solver.body.floe_index", 0};   // active floe k -> its floe index
+  Buffer<std::int32_t> floe_slot{"solver.body.floe_slot", 0};      // per world floe: its k (valid if active)
+  std::int64_t floes = 0;    // active floes: the floes of this step's contacts and joints
   std::int64_t rigid = 0;    // rigid body count
   std::int64_t copies = 0;   // mass-splitting copies of the vessel after the real bodies
 
   std::int64_t size() const { return floes + rigid + copies; }
-  // Solver index of a body handle (floe or rigid, see kernels/world/world.hpp).
+  // Solver index of a body handle (floe or rigid, see kernels/world/world.hpp); a floe handle must belong to
+  // an active floe (one named by the contacts or joint handles given to gather()).
   std::int64_t indexOf(BodyHandle h) const {
-    return isRigid(h) ? floes + static_cast<std::int64_t>(handleIndex(h)) : static_cast<std::int64_t>(h);
+    return isRigid(h) ? floes + static_cast<std::int64_t>(handleIndex(h)) : static_cast<std::int64_t>(floe_slot(h));
   }
   std::int64_t copyIndex(std::int64_t k) const { return floes + rigid + k; }
 
-  // Copies pose, velocities and inverse mass properties of every body out of the world (floes in parallel);
-  // dt_s turns the accumulated loads (force_N, torque_Nm) into dv_load, dw_load.
-  void gather(const World& world, double dt_s);
+  // Finds the active floes (those of `contacts` and of `joint_bodies`), then copies pose, velocities and
+  // inverse mass properties of them and of every rigid body out of the world (floes in parallel); dt_s turns
+  // the accumulated loads (force_N, torque_Nm) into dv_load, dw_load.
+  void gather(const World& world, const ContactBuffers& contacts, const std::vector<BodyHandle>& joint_bodies,
+              double dt_s);
   // Appends `k` copies of body `of` whose inverse mass and inertia are k times the body's (mass splitting,
   // Tonge et al. 2012): each copy carries 1/k of the mass, so averaging their velocities is exact.
   void makeCopies(std::int64_t of, std::int64_t k);
@@ -52,6 +63,9 @@ struct SolverBodies {
   void averageCopies(std::int64_t of, const Vec3Buffer& v, const Vec3Buffer& w) const;
   // Writes the velocities of the dynamic bodies back into the world.
   void scatterVelocities(World& world) const;
+
+ private:
+  std::vector<std::int64_t> block_offset_;   // active-floe compaction: first k of each block of floes
 };
 
 // y = S a for a symmetric matrix stored as (xx, yy, zz, xy, xz, yz) in row i of S.

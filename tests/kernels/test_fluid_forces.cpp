@@ -2,6 +2,7 @@
 // brute-force column integration, the drag law, the angular drag models, and floe/mesh consistency.
 #include <catch2/catch.hpp>
 
+#include "kernels/detail/floating_prism.hpp"
 #include "kernels/fluid_forces.hpp"
 #include "kernels/random.hpp"
 
@@ -230,6 +231,110 @@ TEST_CASE("a floe and a box mesh of the same shape get the same fluid load in an
     CHECK((a.torque_Nm - b.torque_Nm).norm() <= 1e-10 * scale * 6);
     CHECK(a.wetted_area_m2 == Approx(b.wetted_area_m2).margin(1e-11));
   }
+}
+
+TEST_CASE("the floating-prism closed form equals the face clip in every pose it accepts", "[kernels][fluid]") {
+  // Oracle: the general face clip (PrismFluidPath::AlwaysClip), which the tests above check against closed
+  // forms, a brute-force column integral and the mesh path. Concave L, a convex heptagon off the origin.
+  const std::vector<std::vector<Eigen::Vector2d>> outlines = {
+      {{-2, -1}, {2, -1}, {2, 0}, {-1, 0}, {-1, 2}, {-2, 2}},
+      {{1.0, 0.2}, {2.5, 0.1}, {3.4, 1.0}, {3.1, 2.2}, {2.0, 2.9}, {0.9, 2.3}, {0.6, 1.1}}};
+  int floating = 0, submerged = 0, dry = 0, clipped = 0;
+  for (std::size_t o = 0; o < outlines.size(); ++o) {
+    const auto& poly = outlines[o];
+    const int n = static_cast<int>(poly.size());
+    double area = 0;   // shoelace
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d& p = poly[static_cast<std::size_t>(k)];
+      const Eigen::Vector2d& r = poly[static_cast<std::size_t>((k + 1) % n)];
+      area += 0.5 * (p.x() * r.y() - r.x() * p.y());
+    }
+    for (int trial = 0; trial < 400; ++trial) {
+      CounterRng rng(11, RandomStream::IceField, o, static_cast<std::uint64_t>(trial));
+      const double h = rng.uniform(0.2, 1.5);
+      // Half the poses are floating-like (tilts to 0.1 rad), half tilt up to 70 degrees (the closed form stops
+      // at 60); heights from dry to fully submerged.
+      const Eigen::Vector3d axis(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.2, 0.2));
+      const double tilt_rad = trial % 2 ? rng.uniform(-0.1, 0.1) : rng.uniform(-1.22, 1.22);
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(tilt_rad, axis.normalized()));
+      const double z = trial % 4 == 0 ? rng.uniform(-4, 4) : rng.uniform(-0.6, 0.6) * h;
+      FluidBodyState s = at(Eigen::Vector3d(rng.uniform(-3, 3), rng.uniform(-3, 3), z), q);
+      s.velocity_mps = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.3, 0.3));
+      s.angular_velocity_radps = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-1, 1));
+      Environment env = quietWater();
+      env.current_mps = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0);
+
+      const Eigen::Vector3d up = q.toRotationMatrix().row(2).transpose();
+      detail::SubmergedSums sums;
+      const Eigen::Vector3d flow = Eigen::Vector3d::UnitX();
+      const auto vertex = [&](int k) { return poly[static_cast<std::size_t>(k)]; };
+      const bool closed =
+          detail::floatingPrismSums(vertex, n, h, detail::outlineMoments(vertex, n), up, z, flow, sums);
+      const FluidLoad a = computePrismFluidLoad(poly.data(), n, h, s, env, PrismFluidPath::ClosedFormWhenFloating);
+      const FluidLoad b = computePrismFluidLoad(poly.data(), n, h, s, env, PrismFluidPath::AlwaysClip);
+      if (!closed) {
+        ++clipped;
+        REQUIRE(a.force_N == b.force_N);   // declined: the clip itself ran
+        continue;
+      }
+      const double full_m3 = area * h;
+      if (b.submerged_volume_m3 == 0) ++dry;
+      else if (std::abs(b.submerged_volume_m3 - full_m3) < 1e-9 * full_m3) ++submerged;
+      else ++floating;
+      const double scale = 1 + b.force_N.norm();
+      CHECK(a.submerged_volume_m3 == Approx(b.submerged_volume_m3).epsilon(1e-12).margin(1e-13));
+      CHECK((a.center_of_buoyancy_m - b.center_of_buoyancy_m).norm() <= 1e-11 * (1 + b.center_of_buoyancy_m.norm()));
+      CHECK(a.wetted_area_m2 == Approx(b.wetted_area_m2).epsilon(1e-12).margin(1e-13));
+      CHECK(a.projected_area_m2 == Approx(b.projected_area_m2).epsilon(1e-12).margin(1e-13));
+      CHECK((a.force_N - b.force_N).norm() <= 1e-11 * scale);
+      CHECK((a.torque_Nm - b.torque_Nm).norm() <= 1e-11 * scale * 4);
+    }
+  }
+  // Every branch was exercised: floating, fully submerged, dry, and declined (clipped).
+  CHECK(floating > 200);
+  CHECK(dry > 5);
+  CHECK(submerged > 5);
+  CHECK(clipped > 50);
+}
+
+TEST_CASE("a floe's cached outline moments give the clip's fluid load in floating poses", "[kernels][fluid]") {
+  // The floe path reads its moments from FloeBuffers::waterplane_moments and takes Sx = Sy = Ixy = 0 in the
+  // body frame; the oracle is the face clip of the same body-frame outline.
+  FloeBuffers floes;
+  FloeSpec spec;
+  spec.outline_world_m = {{3, 1}, {8, 2}, {9, 5}, {6, 4}, {4, 7}, {2, 4}};   // concave, off the origin, rotated
+  spec.thickness_m = 0.9;
+  floes.append({spec});
+  std::vector<Eigen::Vector2d> body;
+  for (std::uint32_t k = 0; k < floes.vertexCount(0); ++k) body.push_back(floes.vertexBody(0, k));
+  const detail::OutlineMoments m = detail::outlineMoments([&](int k) { return body[static_cast<std::size_t>(k)]; },
+                                                          static_cast<int>(body.size()));
+  CHECK(std::abs(m.sx_m3) <= 1e-12 * m.area_m2);   // the body frame is the centroid ...
+  CHECK(std::abs(m.ixy_m4) <= 1e-12 * (m.ixx_m4 + m.iyy_m4));   // ... and the principal axes
+  int closed = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    CounterRng rng(5, RandomStream::IceField, 1, static_cast<std::uint64_t>(trial));
+    const Eigen::Vector3d axis(rng.uniform(-1, 1), rng.uniform(-1, 1), 0);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(rng.uniform(-0.08, 0.08), axis.normalized()) *
+                               Eigen::AngleAxisd(rng.uniform(-3, 3), Eigen::Vector3d::UnitZ()));
+    const Eigen::Vector3d p(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-0.45, 0.2));
+    store3(floes.position_m, 0, p);
+    storeQuat(floes.orientation, 0, q);
+    store3(floes.velocity_mps, 0, Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.2, 0.2)));
+    store3(floes.angular_velocity_radps, 0, Eigen::Vector3d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-1, 1)));
+    Environment env = quietWater();
+    env.current_mps = Eigen::Vector3d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0);
+    const FluidLoad a = computeFloeFluidLoad(floes, 0, env, PrismFluidPath::ClosedFormWhenFloating);
+    const FluidLoad b = computeFloeFluidLoad(floes, 0, env, PrismFluidPath::AlwaysClip);
+    closed += a.force_N != b.force_N;   // bits differ only where the closed form ran
+    const double scale = 1 + b.force_N.norm();
+    CHECK(a.submerged_volume_m3 == Approx(b.submerged_volume_m3).epsilon(1e-12).margin(1e-13));
+    CHECK(a.wetted_area_m2 == Approx(b.wetted_area_m2).epsilon(1e-12).margin(1e-13));
+    CHECK(a.projected_area_m2 == Approx(b.projected_area_m2).epsilon(1e-12).margin(1e-13));
+    CHECK((a.force_N - b.force_N).norm() <= 1e-11 * scale);
+    CHECK((a.torque_Nm - b.torque_Nm).norm() <= 1e-11 * scale * 8);
+  }
+  CHECK(closed > 100);
 }
 
 TEST_CASE("the floe kernel adds gravity plus the scalar fluid load to every floe", "[kernels][fluid]") {

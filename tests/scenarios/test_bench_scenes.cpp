@@ -95,4 +95,17 @@ TEST_CASE("the same seed gives the same benchmark field and another seed a diffe
   CHECK(all_same);
   CHECK(any_diff);
   CHECK_THROWS_AS(makeBenchmarkFloes(10, 1.5, 5, 20, 1.0, 1), std::invalid_argument);
+  // Slices are the same floes as the whole call (makeBenchmarkField builds large fields in slices).
+  const auto s0 = makeBenchmarkFloes(300, 0.75, 5, 20, 1.0, 1, 0, 128);
+  const auto s1 = makeBenchmarkFloes(300, 0.75, 5, 20, 1.0, 1, 128, 172);
+  REQUIRE(s0.size() + s1.size() == a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    CHECK(a[i].outline_world_m == (i < 128 ? s0[i] : s1[i - 128]).outline_world_m);
+  CHECK_THROWS_AS(makeBenchmarkFloes(300, 0.75, 5, 20, 1.0, 1, 200, 101), std::invalid_argument);
+  // The field's buffers are reserved to the exact vertex count: nothing over-allocated.
+  const World w = makeBenchmarkField(300, 0.75, 5, 20, 1.0, 1);
+  std::size_t vertices = 0;
+  for (const auto& f : a) vertices += f.outline_world_m.size();
+  CHECK(w.floes.vertices_m.extent(0) == vertices);
+  CHECK(w.floes.capacity() == 300);
 }
