@@ -114,8 +114,9 @@ void BroadPhase::chooseGrid(const World& world) {
   for (Index i = 0; i < n; ++i)
     if (is_big_[static_cast<std::size_t>(i)]) big_.push_back(static_cast<std::uint32_t>(i));
 
-  // Cell edge: the largest extent of a small floe, so that the centres of all small floes overlapping a
-  // small floe lie in the 3 x 3 cells around its own (half extents <= cell / 2 on both sides).
+  // Centres of all small floes overlapping a box lie within half the largest small extent of it. Cells are a
+  // fraction of that extent, so a query's cell range hugs that reach (coarse cells would scan far more
+  // floes than can overlap); a query scans each row of its range as one contiguous run of entries.
   const double max_small = parallelReduceOrdered(
       "icetank::broad_phase::max_extent", n, 0.0,
       [&](Index b, Index e) {
@@ -125,7 +126,8 @@ void BroadPhase::chooseGrid(const World& world) {
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
-  cell_m_ = max_small > 0 ? max_small : 1.0;
+  max_small_m_ = max_small > 0 ? max_small : 1.0;
+  cell_m_ = max_small_m_ / static_cast<double>(std::max(1, options_.cells_per_extent));
 
   const Bounds2 bounds = parallelReduceOrdered(
       "icetank::broad_phase::bounds", n, Bounds2{},
@@ -155,9 +157,9 @@ void BroadPhase::chooseGrid(const World& world) {
     nx_ = static_cast<std::int64_t>(std::floor((bounds.max_x - origin_x_) / cell_m_)) + 1;
     ny_ = static_cast<std::int64_t>(std::floor((bounds.max_y - origin_y_) / cell_m_)) + 1;
   }
-  // A dense table costs O(cells); use it only when the grid is compact relative to the floe count.
+  // A dense table costs O(cells) (4 B each); use it only when the grid is compact relative to the floe count.
   const double n_cells = static_cast<double>(nx_) * static_cast<double>(ny_);
-  dense_ = !options_.force_sorted_cells && n_cells <= 4.0 * static_cast<double>(n_small) + 4096.0;
+  dense_ = !options_.force_sorted_cells && n_cells <= 8.0 * static_cast<double>(n_small) + 4096.0;
 }
 
 void BroadPhase::buildCells(const World& world) {
@@ -184,12 +186,14 @@ void BroadPhase::buildCells(const World& world) {
     for (Index i = 0; i < n; ++i)
       if (!is_big_[static_cast<std::size_t>(i)]) ++cell_begin_[cell_of[i] + 1];
     for (std::size_t c = 0; c < n_cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
-    cursor_.assign(n_cells, 0);
+    // Fill with the starts as cursors (each ends at the next cell's start), then shift them back.
     for (Index i = 0; i < n; ++i) {
       if (is_big_[static_cast<std::size_t>(i)]) continue;
       const std::uint64_t c = cell_of[i];
-      entries_[static_cast<std::size_t>(cell_begin_[c] + cursor_[c]++)] = makeEntry(c, i, lo, hi);
+      entries_[cell_begin_[c]++] = makeEntry(c, i, lo, hi);
     }
+    for (std::size_t c = n_cells; c > 0; --c) cell_begin_[c] = cell_begin_[c - 1];
+    cell_begin_[0] = 0;
     return;
   }
   // Sparse grid: sort (cell, floe) keys in parallel; keys are unique, so the order is deterministic.
@@ -222,18 +226,19 @@ BroadPhase::CellEntry BroadPhase::makeEntry(std::uint64_t cell, std::int64_t i, 
   return e;
 }
 
-bool BroadPhase::cellRange(std::uint64_t cell, std::int64_t& begin, std::int64_t& end) const {
+void BroadPhase::rowRange(std::int64_t iy, std::int64_t x0, std::int64_t x1, std::int64_t& begin,
+                          std::int64_t& end) const {
+  // Cells of one row are consecutive keys, and entries are sorted by key: the run is one contiguous range.
+  const auto first = static_cast<std::uint64_t>(iy * nx_ + x0), last = static_cast<std::uint64_t>(iy * nx_ + x1);
   if (dense_) {
-    begin = cell_begin_[cell];
-    end = cell_begin_[cell + 1];
-    return end > begin;
+    begin = cell_begin_[first];
+    end = cell_begin_[last + 1];
+    return;
   }
-  const auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), cell);
-  if (it == cell_keys_.end() || *it != cell) return false;
-  const auto k = static_cast<std::size_t>(it - cell_keys_.begin());
-  begin = cell_key_begin_[k];
-  end = cell_key_begin_[k + 1];
-  return true;
+  const auto b = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), first);
+  const auto e = std::upper_bound(b, cell_keys_.end(), last);
+  begin = cell_key_begin_[static_cast<std::size_t>(b - cell_keys_.begin())];
+  end = cell_key_begin_[static_cast<std::size_t>(e - cell_keys_.begin())];
 }
 
 template <class Emit>
@@ -243,30 +248,28 @@ void BroadPhase::queryGrid(const World& world, const Eigen::Vector3d& qlo, const
   // References, not View copies: a copy per query would touch the Views' reference counts per floe.
   const auto& lo = world.floes.aabb_min_m;
   const auto& hi = world.floes.aabb_max_m;
-  // Centres of small floes that can overlap the query box lie within half a cell of it.
-  const double half = 0.5 * cell_m_, inv_h = 1.0 / cell_m_;
+  // Centres of small floes that can overlap the query box lie within half the largest extent of it.
+  const double reach = 0.5 * max_small_m_, inv_h = 1.0 / cell_m_;
   const auto clampX = [&](double x) {
     return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x - origin_x_) * inv_h)), 0, nx_ - 1);
   };
   const auto clampY = [&](double y) {
     return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((y - origin_y_) * inv_h)), 0, ny_ - 1);
   };
-  if (qhi.x() + half < origin_x_ || qhi.y() + half < origin_y_) return;
-  if (qlo.x() - half > origin_x_ + static_cast<double>(nx_) * cell_m_ ||
-      qlo.y() - half > origin_y_ + static_cast<double>(ny_) * cell_m_)
+  if (qhi.x() + reach < origin_x_ || qhi.y() + reach < origin_y_) return;
+  if (qlo.x() - reach > origin_x_ + static_cast<double>(nx_) * cell_m_ ||
+      qlo.y() - reach > origin_y_ + static_cast<double>(ny_) * cell_m_)
     return;
-  const std::int64_t x0 = clampX(qlo.x() - half), x1 = clampX(qhi.x() + half);
-  const std::int64_t y0 = clampY(qlo.y() - half), y1 = clampY(qhi.y() + half);
+  const std::int64_t x0 = clampX(qlo.x() - reach), x1 = clampX(qhi.x() + reach);
+  const std::int64_t y0 = clampY(qlo.y() - reach), y1 = clampY(qhi.y() + reach);
   for (std::int64_t iy = y0; iy <= y1; ++iy) {
-    for (std::int64_t ix = x0; ix <= x1; ++ix) {
-      std::int64_t b, e;
-      if (!cellRange(static_cast<std::uint64_t>(iy * nx_ + ix), b, e)) continue;
-      for (std::int64_t k = b; k < e; ++k) {
-        // The entry's own float box first (contiguous, in cell order); the exact test only for survivors.
-        const CellEntry& c = entries_[static_cast<std::size_t>(k)];
-        if (c.min_x > qhi.x() || qlo.x() > c.max_x || c.min_y > qhi.y() || qlo.y() > c.max_y) continue;
-        if (overlaps(qlo, qhi, load3(lo, c.floe), load3(hi, c.floe))) emit(c.floe);
-      }
+    std::int64_t b, e;
+    rowRange(iy, x0, x1, b, e);
+    for (std::int64_t k = b; k < e; ++k) {
+      // The entry's own float box first (contiguous, in cell order); the exact test only for survivors.
+      const CellEntry& c = entries_[static_cast<std::size_t>(k)];
+      if (c.min_x > qhi.x() || qlo.x() > c.max_x || c.min_y > qhi.y() || qlo.y() > c.max_y) continue;
+      if (overlaps(qlo, qhi, load3(lo, c.floe), load3(hi, c.floe))) emit(c.floe);
     }
   }
 }
@@ -378,10 +381,9 @@ double BroadPhase::bytesPerFloe() const {
   if (n_floes_ == 0) return 0;
   double bytes =
       static_cast<double>(is_big_.capacity() * sizeof(std::uint8_t) + floe_cell_.capacity() * sizeof(std::uint64_t) +
-                          entries_.capacity() * sizeof(CellEntry) + cell_begin_.capacity() * sizeof(std::int64_t) +
+                          entries_.capacity() * sizeof(CellEntry) + cell_begin_.capacity() * sizeof(std::uint32_t) +
                           cell_keys_.capacity() * sizeof(std::uint64_t) +
                           cell_key_begin_.capacity() * sizeof(std::int64_t) +
-                          cursor_.capacity() * sizeof(std::uint32_t) +
                           chunk_offsets_.capacity() * sizeof(std::int64_t) +
                           (main_.capacity() + extra_.capacity()) * sizeof(BodyPair));
   for (const std::vector<BodyPair>& c : chunk_pairs_) bytes += static_cast<double>(c.capacity() * sizeof(BodyPair));

@@ -2,9 +2,10 @@
 // Broad phase (Metrikin 2014, Sec. 5.1, first step): all pairs of bodies whose axis-aligned bounding boxes
 // overlap, for fields of up to 10^6 floes, in parallel and in a deterministic order.
 //
-// Floes go into a uniform 2D grid (xy) by the centre of their AABB; the cell size is the largest AABB extent
-// among "small" floes, so a floe's neighbours lie in the 3 x 3 block of cells around it and each floe-floe
-// pair is found exactly once, by its lower index. Floes much larger than the typical floe ("big": a level-ice
+// Floes go into a uniform 2D grid (xy) by the centre of their AABB; the cell size is a fraction of the
+// largest AABB extent among "small" floes, and a query scans the cells within half that extent of its box
+// (row by row, each row one contiguous run of the cell-sorted entries). Each floe-floe pair is found exactly
+// once, by its lower index. Floes much larger than the typical floe ("big": a level-ice
 // remnant, a giant floe) and all rigid bodies (vessel pieces, walls, level-ice pieces) are not inserted:
 // their AABBs are queried against the grid, so one large body does not blow up the cell size.
 //
@@ -51,6 +52,9 @@ class BroadPhase {
     double big_floe_factor = 4.0;
     // Always use the sorted-keys cell table (else a dense table is used when the grid is compact).
     bool force_sorted_cells = false;
+    // Cell edge = largest small-floe extent / this. Finer cells scan fewer non-overlapping floes per query
+    // (rows are contiguous runs, so the row count, not the cell count, is the overhead); perf/RESULTS.md.
+    int cells_per_extent = 2;
   };
 
   BroadPhase() = default;
@@ -82,10 +86,12 @@ class BroadPhase {
   // Calls emit(j) for every small floe j whose AABB overlaps [lo, hi]; cells visited in a fixed order.
   template <class Emit>
   void queryGrid(const World& world, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Emit& emit) const;
-  bool cellRange(std::uint64_t cell, std::int64_t& begin, std::int64_t& end) const;
+  // Entries of the cells (x0..x1, iy): one contiguous range [begin, end) of entries_.
+  void rowRange(std::int64_t iy, std::int64_t x0, std::int64_t x1, std::int64_t& begin, std::int64_t& end) const;
 
   Options options_;
   double cell_m_ = 1.0;
+  double max_small_m_ = 1.0;   // largest xy extent of a small floe [m]: the reach of a query
   double origin_x_ = 0, origin_y_ = 0;
   std::int64_t nx_ = 1, ny_ = 1;
   bool dense_ = true;
@@ -94,10 +100,9 @@ class BroadPhase {
   std::vector<std::uint32_t> big_;            // indices of big floes, ascending
   std::vector<std::uint64_t> floe_cell_;      // per floe: cell key of its AABB centre
   std::vector<CellEntry> entries_;            // small floes sorted by (cell, floe)
-  std::vector<std::int64_t> cell_begin_;      // dense table: ncells + 1 offsets into entries_
+  std::vector<std::uint32_t> cell_begin_;     // dense table: ncells + 1 offsets into entries_
   std::vector<std::uint64_t> cell_keys_;      // sorted table: unique cells ...
   std::vector<std::int64_t> cell_key_begin_;  // ... and their offsets (+1 sentinel)
-  std::vector<std::uint32_t> cursor_;         // dense table: fill cursor per cell
   std::vector<std::vector<BodyPair>> chunk_pairs_;   // per chunk of floes: its floe-floe pairs, sorted
   std::vector<std::int64_t> chunk_offsets_;   // exclusive scan of the chunk sizes
   std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted

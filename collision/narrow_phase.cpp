@@ -225,13 +225,33 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
   //    with index), so the concatenation is normally sorted already; sort only if it is not.
   axis_next_.clear();
   if (options_.use_axis_cache) {
-    axis_next_.reserve(static_cast<std::size_t>(axes));
-    for (Index k = 0; k < n_blocks; ++k)
-      axis_next_.insert(axis_next_.end(), blocks[k].axes.begin(), blocks[k].axes.end());
+    // Concatenate in parallel (block offsets from a serial scan of the block sizes), check the order in
+    // parallel, and sort only if some adjacent pair is out of order.
+    block_axes_.resize(static_cast<std::size_t>(n_blocks) + 1);
+    std::int64_t a_sum = 0;
+    for (Index k = 0; k < n_blocks; ++k) {
+      block_axes_[static_cast<std::size_t>(k)] = a_sum;
+      a_sum += static_cast<std::int64_t>(blocks[k].axes.size());
+    }
+    block_axes_[static_cast<std::size_t>(n_blocks)] = a_sum;
+    axis_next_.resize(static_cast<std::size_t>(axes));
+    AxisEntry* const dst = axis_next_.data();
+    const std::int64_t* const axis0 = block_axes_.data();
+    parallelFor("icetank::narrow_phase::axis_gather", n_blocks,
+                [&](Index k) { std::copy(blocks[k].axes.begin(), blocks[k].axes.end(), dst + axis0[k]); });
     const auto less = [](const AxisEntry& x, const AxisEntry& y) {
       return axisLess(x.key_a, x.key_b, x.pieces, y.key_a, y.key_b, y.pieces);
     };
-    if (!std::is_sorted(axis_next_.begin(), axis_next_.end(), less))
+    const Index n_axes = static_cast<Index>(axes);
+    const std::int64_t unsorted = parallelReduceOrdered<std::int64_t>(
+        "icetank::narrow_phase::axis_order", n_axes > 0 ? n_axes - 1 : 0, 0,
+        [&](Index b, Index e) {
+          std::int64_t c = 0;
+          for (Index i = b; i < e; ++i) c += less(dst[i + 1], dst[i]) ? 1 : 0;
+          return c;
+        },
+        [](std::int64_t x, std::int64_t y) { return x + y; });
+    if (unsorted > 0)
       tbb::parallel_sort(axis_next_.begin(), axis_next_.end(), less);   // keys are unique: deterministic
   }
   axis_cache_.swap(axis_next_);

@@ -90,7 +90,7 @@ class NarrowPhase {
   Options options_;
   Stats stats_;
   std::vector<Block> blocks_;
-  std::vector<std::int64_t> block_rows_, block_manifolds_, block_warm_;
+  std::vector<std::int64_t> block_rows_, block_manifolds_, block_warm_, block_axes_;
   std::vector<AxisEntry> axis_cache_;
   std::vector<AxisEntry> axis_next_;
 };

@@ -97,8 +97,10 @@ bool floatingPrismSums(const VertexAt& vertex, int n, double thickness_m, const 
     const double dq = a + b * q.x() + c * q.y();
     d_min = std::min(d_min, dq);
     d_max = std::max(d_max, dq);
-    // Outward normal of a CCW edge is (ey, -ex)/|e|: f·n |e| needs no square root.
-    const double facing = std::max(0.0, flow_dir.x() * (q.y() - p.y()) - flow_dir.y() * (q.x() - p.x()));
+    // Outward normal of a CCW edge is (ey, -ex)/|e|: f·n |e| needs no square root. max(0, x) as
+    // (x + |x|) / 2, exact in floating point and without a branch (the sign of x is a coin toss per edge).
+    const double cos_len = flow_dir.x() * (q.y() - p.y()) - flow_dir.y() * (q.x() - p.x());
+    const double facing = 0.5 * (cos_len + std::abs(cos_len));
     proj_sides_m2 += facing * (0.5 * (dp + dq));
     proj_full_m += facing;
     p = q;

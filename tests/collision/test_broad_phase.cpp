@@ -187,6 +187,22 @@ TEST_CASE("the sorted-cell table and the dense table give the same pairs", "[col
   CHECK(a == bruteForce(w));
 }
 
+TEST_CASE("every cell refinement gives the oracle's pairs, with dense and with sorted cells", "[collision][broad_phase]") {
+  const World w = randomWorld(9, 1500, 200, true);
+  const auto oracle = bruteForce(w);
+  for (int cells = 1; cells <= 5; ++cells)
+    for (bool sorted : {false, true}) {
+      BroadPhase::Options o;
+      o.cells_per_extent = cells;
+      o.force_sorted_cells = sorted;
+      BroadPhase bp(o);
+      std::vector<BodyPair> pairs;
+      bp.findPairs(w, pairs);
+      INFO("cells_per_extent = " << cells << " sorted = " << sorted);
+      CHECK(pairs == oracle);
+    }
+}
+
 TEST_CASE("a field spread far apart falls back to sorted cells and still matches the oracle", "[collision][broad_phase]") {
   World w = randomWorld(8, 400, 100, false);
   // Move a cluster 10 km away: the dense grid would need millions of empty cells.
