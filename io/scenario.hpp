@@ -58,6 +58,11 @@ struct Distribution {
 };
 
 // ---- <scene><ice> ----
+// Area over which sigma_c acts in the crushing limit (docs/crushing.md): the hull surface in contact with the
+// ice, right for sloping and vertical faces, or the paper's A_polygon / max(0.05, n_z N) (Metrikin 2014,
+// Sec. 5.2.2), whose 0.05 cut-off leaves vertical walls about 20 N d / h times too strong (d: penetration).
+enum class CrushingAreaModel { Contact, Paper };
+
 struct IceProperties {
   double density_kgpm3 = 900;
   Distribution thickness_m{Distribution::Kind::Constant, 1.0};
@@ -70,6 +75,7 @@ struct IceProperties {
   double split_length_factor = 2.0;     // S_k of the splitting criterion (Sec. 5.5.2)
   double narrowness_ratio = 5.0;        // R_size of the splitting test (Alg. 9)
   double geometric_scale = 1.0;         // scales the flake area (2e-4 m^2) and cleaning edge (5 mm) thresholds
+  CrushingAreaModel crushing_area_model = CrushingAreaModel::Contact;   // sigma_c acts on this area
 };
 
 // ---- <scene><fluid> ----

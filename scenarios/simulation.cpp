@@ -64,7 +64,9 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
   s.current0_mps = w.env.current_mps;
 
   if (RigidBody* vessel = w.vesselBody()) {
-    if (vessel->fluid_mesh && scenario_.scene.ice.breakable) s.crushing = std::make_unique<CrushingConstraint>(*vessel);
+    // Crushing limits the ice loads whether or not fracture is on (<breakable>): with fracture off the floes
+    // above the L_breakable size still crush against the hull (crushesAgainstHull, docs/crushing.md).
+    if (vessel->fluid_mesh) s.crushing = std::make_unique<CrushingConstraint>(*vessel);
     if (type.kind == SimulationType::Kind::Towing && w.carriage >= 0)
       s.joints.push_back(makePrismaticJoint(w, rigidHandle(static_cast<std::size_t>(w.carriage)),
                                             rigidHandle(static_cast<std::size_t>(w.vessel)), info_.joint_point_m));

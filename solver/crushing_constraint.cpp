@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace icetank {
@@ -13,8 +14,10 @@ namespace icetank {
 namespace {
 
 constexpr double kCoincide_m = 1e-8;        // Sec. 5.2.1: both ends of an edge this close to a section edge
-constexpr double kNormalZFloor = 0.05;      // Sec. 5.2.2: cut-off of n_z N_contacts
+constexpr double kNormalZFloor = 0.05;      // Sec. 5.2.2: cut-off of n_z N_contacts (paper model only)
 constexpr double kMinPatchArea_m2 = 1e-14;  // below this the overlap is a touching edge, not a patch
+constexpr double kTouch_m = 5e-9;           // growth of the ice pieces for a contact that only touches; below
+                                            // kCoincide_m, so the sliver's edges still coincide with the hull's
 // Sec. 5.2.1 discards a patch whose normal points from the hull into the ice (negative z). A vertical wall
 // gives n_z = 0 up to rounding, which must stay valid (it is the 0.05 cut-off case), hence the tolerance.
 constexpr double kNormalZInvalid = -1e-9;
@@ -128,14 +131,39 @@ struct Aabb2 {
 
 }  // namespace
 
-double crushingImpulseLimit_Ns(double dt_s, double gamma, double sigma_c_Pa, double area_m2, double normal_z,
-                               std::int32_t contact_count) {
+double paperCrushingImpulseLimit_Ns(double dt_s, double gamma, double sigma_c_Pa, double area_m2, double normal_z,
+                                    std::int32_t contact_count) {
   return dt_s * gamma * sigma_c_Pa * area_m2 /
          std::max(kNormalZFloor, normal_z * static_cast<double>(contact_count));
 }
 
+double crushingContactArea_m2(double polygon_area_m2, double normal_z, double width_m, double thickness_m) {
+  // A plane face through the ice edge, seen in the vertical section across the waterline: while the face has
+  // not cut through the thickness, the crushed region is a triangle whose side on the face is 1 / n_z times
+  // its top side (the plan-view penetration), so the face area in contact is A_polygon / n_z; once the face
+  // reaches the ice's bottom (plan-view penetration > h n_z / n_h) the contact is the full-thickness strip of
+  // slant height h / n_h along the width w. The smaller of the two is the one that applies (they are equal at
+  // the transition). n_z is clamped to [0, 1]: rounding leaves a vertical wall's n_z a little below zero.
+  const double nz = std::clamp(normal_z, 0.0, 1.0);
+  const double nh = std::sqrt(std::max(0.0, 1.0 - nz * nz));
+  const double inf = std::numeric_limits<double>::infinity();
+  const double shallow_m2 = nz > 0 ? polygon_area_m2 / nz : inf;
+  const double strip_m2 = nh > 0 ? width_m * thickness_m / nh : inf;
+  return std::min(shallow_m2, strip_m2);
+}
+
+double contactCrushingImpulseLimit_Ns(double dt_s, double gamma, double sigma_c_Pa, double contact_area_m2,
+                                      std::int32_t contact_count) {
+  return dt_s * gamma * sigma_c_Pa * contact_area_m2 / static_cast<double>(std::max<std::int32_t>(1, contact_count));
+}
+
 bool isBreakableFloe(std::uint32_t flags, double area_m2, double thickness_m, double breakable_length_ratio) {
   return (flags & kFloeBreakable) != 0 && area_m2 > breakable_length_ratio * thickness_m * thickness_m;
+}
+
+bool crushesAgainstHull(std::uint32_t flags, double area_m2, double thickness_m, const IceProperties& ice) {
+  if (ice.breakable) return isBreakableFloe(flags, area_m2, thickness_m, ice.breakable_length_ratio);
+  return area_m2 > ice.breakable_length_ratio * thickness_m * thickness_m;
 }
 
 std::uint64_t crushingGammaKey(BodyHandle ice, const World& world) {
@@ -150,6 +178,7 @@ struct CrushingConstraint::Group {
   std::int32_t level_ice = -1;
   std::size_t pair_begin = 0, pair_end = 0;
   double sigma_c_Pa = 0;
+  double thickness_m = 0;
   std::vector<CrushingPatch> patches;
   std::vector<std::int32_t> contact_patch;   // per contact of the group: local patch, -1 for none
   // Work space, reused.
@@ -187,9 +216,7 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
     if (!isRigid(other)) {
       const std::int64_t i = other;
       if (i >= world.floes.size()) continue;
-      if (!isBreakableFloe(world.floes.flags(i), world.floes.area_m2(i), world.floes.thickness_m(i),
-                           ice.breakable_length_ratio))
-        continue;
+      if (!crushesAgainstHull(world.floes.flags(i), world.floes.area_m2(i), world.floes.thickness_m(i), ice)) continue;
     } else {
       bool is_sheet = false;
       for (const LevelIce& l : world.level_ice) is_sheet |= l.body == handleIndex(other);
@@ -220,8 +247,9 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
   // 2. Patches and associations per group, in parallel; each group writes only its own slot.
   Group* groups = groups_.data();
   const ContactBuffers& cref = contacts;
+  const CrushingAreaModel model = ice.crushing_area_model;
   parallelFor("icetank::crushing::patches", static_cast<Index>(n_groups),
-              [&](Index g) { computeGroup(world, cref, groups[g], dt_s, seed, step); });
+              [&](Index g) { computeGroup(world, cref, groups[g], dt_s, seed, step, model); });
 
   // 3. Ordered collection.
   std::vector<std::int32_t> base(n_groups + 1, 0);
@@ -257,7 +285,7 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
 }
 
 void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& contacts, Group& G, double dt_s,
-                                      std::uint64_t seed, std::int64_t step) const {
+                                      std::uint64_t seed, std::int64_t step, CrushingAreaModel model) const {
   const RigidBody& vessel = world.bodies[static_cast<std::size_t>(world.vessel)];
   G.patches.clear();
   G.patch_2d.clear();
@@ -279,6 +307,7 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
     const Eigen::Vector3d top = load3(f.position_m, i) + q * Eigen::Vector3d(0, 0, 0.5 * f.thickness_m(i));
     G.plane = SlicePlane::fromFrame(top, q);
     G.sigma_c_Pa = f.sigma_c_Pa(i);
+    G.thickness_m = f.thickness_m(i);
     footprint.center_m = Eigen::Vector2d::Zero();
     footprint.radius_m = f.bounding_radius_m(i);
     if (f.piece_offset(i + 1) == f.piece_offset(i)) {   // convex: the outline is the one piece
@@ -295,6 +324,7 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
     const LevelIce& l = world.level_ice[static_cast<std::size_t>(G.level_ice)];
     G.plane = SlicePlane::horizontal(l.top_z_m);
     G.sigma_c_Pa = l.sigma_c_Pa;
+    G.thickness_m = l.thickness_m;
     footprint = slicer_.wholeHullFootprint(vessel.position_m, vessel.orientation, G.plane);
     if (l.convex_pieces_m.empty()) {
       piece(n_pieces++) = l.outline_m;
@@ -314,78 +344,117 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
   slicer_.slice(vessel, G.plane, footprint, G.section, G.scratch);
   const HullSection& S = G.section;
 
-  // Section ∩ ice: clip every loop against every convex piece; the parts of one loop that touch along a
-  // piece boundary are one patch (what a boolean intersection with the whole outline gives), parts that do
-  // not touch are separate patches.
-  for (std::size_t L = 0; L < S.loopCount(); ++L) {
-    const std::uint32_t b = S.loop_offset[L], n = S.loopSize(L);
-    Aabb2 box;
-    for (std::uint32_t k = b; k < b + n; ++k) box.add(S.points_m[k]);
-    G.parts.clear();
-    G.part_points.clear();
-    for (std::size_t pc = 0; pc < n_pieces; ++pc) {
-      if (!box.overlaps(G.piece_boxes[pc])) continue;
-      const auto& P = G.pieces[pc];
-      G.clip_a.assign(S.points_m.begin() + b, S.points_m.begin() + b + n);
-      for (std::size_t e = 0; e < P.size() && !G.clip_a.empty(); ++e) {
-        clipHalfPlane(G.clip_a, P[e], P[(e + 1) % P.size()], G.clip_b);
-        std::swap(G.clip_a, G.clip_b);
-      }
-      const auto& part = G.clip_a;
-      if (part.size() < 3) continue;
-      const double a = signedArea(part);
-      if (!(a > kMinPatchArea_m2)) continue;
-      Part pt;
-      pt.begin = static_cast<std::uint32_t>(G.part_points.size());
-      pt.count = static_cast<std::uint32_t>(part.size());
-      pt.area_m2 = a;
-      pt.moment_m3 = a * centroid(part);
-      pt.n_ice = accumulateHullNormal(part, S, b, n);
-      pt.group = static_cast<std::uint32_t>(G.parts.size());
-      G.part_points.insert(G.part_points.end(), part.begin(), part.end());
-      G.parts.push_back(pt);
-    }
-    // Connected parts: union by shared boundary, every part labelled with its lowest connected part.
-    for (std::size_t i = 0; i < G.parts.size(); ++i)
-      for (std::size_t j = i + 1; j < G.parts.size(); ++j)
-        if (G.parts[j].group != G.parts[i].group && partsTouch(G.part_points, G.parts[i], G.parts[j])) {
-          const std::uint32_t from = G.parts[j].group, to = G.parts[i].group;
-          for (Part& q : G.parts)
-            if (q.group == from) q.group = to;
+  // Section ∩ ice: clip every loop against every convex piece (grown outwards by grow_m); the parts of one
+  // loop that touch along a piece boundary are one patch (what a boolean intersection with the whole outline
+  // gives), parts that do not touch are separate patches. Returns whether any part had an area.
+  auto buildPatches = [&](double grow_m) {
+    bool any_part = false;
+    for (std::size_t L = 0; L < S.loopCount(); ++L) {
+      const std::uint32_t b = S.loop_offset[L], n = S.loopSize(L);
+      Aabb2 box;
+      for (std::uint32_t k = b; k < b + n; ++k) box.add(S.points_m[k]);
+      box.lo.array() -= grow_m;
+      box.hi.array() += grow_m;
+      G.parts.clear();
+      G.part_points.clear();
+      for (std::size_t pc = 0; pc < n_pieces; ++pc) {
+        if (!box.overlaps(G.piece_boxes[pc])) continue;
+        const auto& P = G.pieces[pc];
+        G.clip_a.assign(S.points_m.begin() + b, S.points_m.begin() + b + n);
+        for (std::size_t e = 0; e < P.size() && !G.clip_a.empty(); ++e) {
+          Eigen::Vector2d p0 = P[e], p1 = P[(e + 1) % P.size()];
+          if (grow_m > 0) {   // the edge's line moved outwards (to the right of a counter-clockwise edge)
+            const Eigen::Vector2d d = (p1 - p0).normalized();
+            const Eigen::Vector2d out(d.y(), -d.x());
+            p0 += grow_m * out;
+            p1 += grow_m * out;
+          }
+          clipHalfPlane(G.clip_a, p0, p1, G.clip_b);
+          std::swap(G.clip_a, G.clip_b);
         }
-    for (std::size_t r = 0; r < G.parts.size(); ++r) {
-      if (G.parts[r].group != r) continue;   // not the first part of its patch
-      double area = 0;
-      Eigen::Vector2d moment = Eigen::Vector2d::Zero();
-      Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
-      const Part* largest = nullptr;
-      for (const Part& q : G.parts) {
-        if (q.group != r) continue;
-        area += q.area_m2;
-        moment += q.moment_m3;
-        n_ice += q.n_ice;
-        if (largest == nullptr || q.area_m2 > largest->area_m2) largest = &q;
+        const auto& part = G.clip_a;
+        if (part.size() < 3) continue;
+        const double a = signedArea(part);
+        if (!(a > kMinPatchArea_m2)) continue;
+        any_part = true;
+        Part pt;
+        pt.begin = static_cast<std::uint32_t>(G.part_points.size());
+        pt.count = static_cast<std::uint32_t>(part.size());
+        pt.area_m2 = a;
+        pt.moment_m3 = a * centroid(part);
+        pt.n_ice = accumulateHullNormal(part, S, b, n);
+        pt.group = static_cast<std::uint32_t>(G.parts.size());
+        G.part_points.insert(G.part_points.end(), part.begin(), part.end());
+        G.parts.push_back(pt);
       }
-      const double n_len = n_ice.norm();
-      if (!(n_len > 0)) continue;                                 // no hull edge in the overlap: invalid
-      const Eigen::Vector3d normal = -n_ice / n_len;               // from the ice into the vessel
-      if (normal.dot(G.plane.n) < kNormalZInvalid) continue;       // pointing from the hull into the ice
-      CrushingPatch patch;
-      // A patch of several parts reports its largest part as its polygon (area, load point and normal are
-      // those of the whole patch).
-      for (std::uint32_t k = largest->begin; k < largest->begin + largest->count; ++k)
-        patch.polygon_m.push_back(G.plane.toWorld(G.part_points[k]).head<2>());
-      const Eigen::Vector2d c2 = moment / area;
-      patch.ice = G.ice;
-      patch.floe_index = G.floe;
-      patch.level_ice = G.level_ice;
-      patch.area_m2 = area;
-      patch.normal = normal;
-      patch.load_point_m = G.plane.toWorld(c2);
-      G.patches.push_back(std::move(patch));
-      G.patch_2d.push_back(c2);
+      // Connected parts: union by shared boundary, every part labelled with its lowest connected part.
+      for (std::size_t i = 0; i < G.parts.size(); ++i)
+        for (std::size_t j = i + 1; j < G.parts.size(); ++j)
+          if (G.parts[j].group != G.parts[i].group && partsTouch(G.part_points, G.parts[i], G.parts[j])) {
+            const std::uint32_t from = G.parts[j].group, to = G.parts[i].group;
+            for (Part& q : G.parts)
+              if (q.group == from) q.group = to;
+          }
+      for (std::size_t r = 0; r < G.parts.size(); ++r) {
+        if (G.parts[r].group != r) continue;   // not the first part of its patch
+        double area = 0;
+        Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+        Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
+        const Part* largest = nullptr;
+        for (const Part& q : G.parts) {
+          if (q.group != r) continue;
+          area += q.area_m2;
+          moment += q.moment_m3;
+          n_ice += q.n_ice;
+          if (largest == nullptr || q.area_m2 > largest->area_m2) largest = &q;
+        }
+        const double n_len = n_ice.norm();
+        if (!(n_len > 0)) continue;                                 // no hull edge in the overlap: invalid
+        const Eigen::Vector3d normal = -n_ice / n_len;               // from the ice into the vessel
+        if (normal.dot(G.plane.n) < kNormalZInvalid) continue;       // pointing from the hull into the ice
+        // Width w along the waterline: the patch's extent (all parts) along the in-plane tangent of its normal.
+        // A face whose normal lies along the plane normal (a flat bottom) has no waterline direction; w does not
+        // matter there (crushingContactArea_m2 uses A_polygon).
+        double width = 0;
+        const Eigen::Vector2d n_in(normal.dot(G.plane.u), normal.dot(G.plane.v));
+        if (n_in.norm() > 1e-12) {
+          const Eigen::Vector2d t(-n_in.y() / n_in.norm(), n_in.x() / n_in.norm());
+          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+          for (const Part& q : G.parts) {
+            if (q.group != r) continue;
+            for (std::uint32_t k = q.begin; k < q.begin + q.count; ++k) {
+              const double s = t.dot(G.part_points[k]);
+              lo = std::min(lo, s);
+              hi = std::max(hi, s);
+            }
+          }
+          width = hi - lo;
+        }
+        CrushingPatch patch;
+        patch.width_m = width;
+        // A patch of several parts reports its largest part as its polygon (area, load point and normal are
+        // those of the whole patch).
+        for (std::uint32_t k = largest->begin; k < largest->begin + largest->count; ++k)
+          patch.polygon_m.push_back(G.plane.toWorld(G.part_points[k]).head<2>());
+        const Eigen::Vector2d c2 = moment / area;
+        patch.ice = G.ice;
+        patch.floe_index = G.floe;
+        patch.level_ice = G.level_ice;
+        patch.area_m2 = area;
+        patch.normal = normal;
+        patch.load_point_m = G.plane.toWorld(c2);
+        G.patches.push_back(std::move(patch));
+        G.patch_2d.push_back(c2);
+      }
     }
-  }
+    return any_part;
+  };
+  // A contact whose ice only touches the hull (the narrow phase keeps overlaps down to -1e-10 m; the bow
+  // may reach the ice edge exactly) has no overlap of any area, so no patch, and it would stay unlimited:
+  // a rigid, unbounded load at the step of first contact. Then the pieces are grown by kTouch_m and clipped
+  // again: the sliver is the zero-penetration patch, with the hull's normal and the contact's width, so a
+  // vertical wall gets the full-thickness strip w h at once and a sloping face about zero (a line contact).
+  if (!buildPatches(0.0)) buildPatches(kTouch_m);
   if (G.patches.empty()) return;
 
   // Sec. 5.2.2: each contact (mid-point of its witness points, in the top-face frame) goes to the patch with
@@ -409,8 +478,16 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
   CounterRng rng(seed, RandomStream::CrushingGamma, static_cast<std::uint64_t>(step), crushingGammaKey(G.ice, world));
   for (CrushingPatch& p : G.patches) {
     p.gamma = rng.uniform(0.5, 1.0);
-    p.impulse_limit_Ns = crushingImpulseLimit_Ns(dt_s, p.gamma, G.sigma_c_Pa, p.area_m2, p.normal.dot(G.plane.n),
-                                                 p.contact_count);
+    const double nz = p.normal.dot(G.plane.n);
+    const double n_count = static_cast<double>(std::max<std::int32_t>(1, p.contact_count));
+    if (model == CrushingAreaModel::Paper) {
+      p.impulse_limit_Ns = paperCrushingImpulseLimit_Ns(dt_s, p.gamma, G.sigma_c_Pa, p.area_m2, nz, p.contact_count);
+      p.contact_area_m2 = n_count * p.area_m2 / std::max(kNormalZFloor, nz * static_cast<double>(p.contact_count));
+    } else {
+      p.contact_area_m2 = crushingContactArea_m2(p.area_m2, nz, p.width_m, G.thickness_m);
+      p.impulse_limit_Ns = contactCrushingImpulseLimit_Ns(dt_s, p.gamma, G.sigma_c_Pa, p.contact_area_m2,
+                                                          p.contact_count);
+    }
   }
 }
 

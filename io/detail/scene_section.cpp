@@ -72,6 +72,8 @@ void readIce(XmlElement& e, IceProperties& i) {
   e.number("split_length_factor", i.split_length_factor, positive());
   e.number("narrowness_ratio", i.narrowness_ratio, atLeast(1));
   e.number("geometric_scale", i.geometric_scale, positive());
+  e.word("crushing_area_model", i.crushing_area_model,
+         {{"contact", CrushingAreaModel::Contact}, {"paper", CrushingAreaModel::Paper}});
   e.finish();
 }
 

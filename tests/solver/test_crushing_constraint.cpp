@@ -74,10 +74,55 @@ const BodyHandle kVessel = rigidHandle(0);
 
 }  // namespace
 
-TEST_CASE("p_lim is dt gamma sigma_c A / max(0.05, n_z N), as computed by hand", "[solver][crushing]") {
-  CHECK(crushingImpulseLimit_Ns(0.01, 0.75, 2e6, 3.2, 0.5, 4) == Approx(0.01 * 0.75 * 2e6 * 3.2 / 2.0).epsilon(1e-15));
-  CHECK(crushingImpulseLimit_Ns(0.01, 0.75, 2e6, 3.2, 0.0, 4) == Approx(0.01 * 0.75 * 2e6 * 3.2 / 0.05).epsilon(1e-15));
-  CHECK(crushingImpulseLimit_Ns(0.02, 1.0, 1e6, 1.0, 0.01, 3) == Approx(0.02 * 1e6 / 0.05).epsilon(1e-15));
+TEST_CASE("the paper's p_lim is dt gamma sigma_c A / max(0.05, n_z N), as computed by hand", "[solver][crushing]") {
+  CHECK(paperCrushingImpulseLimit_Ns(0.01, 0.75, 2e6, 3.2, 0.5, 4) == Approx(0.01 * 0.75 * 2e6 * 3.2 / 2.0).epsilon(1e-15));
+  CHECK(paperCrushingImpulseLimit_Ns(0.01, 0.75, 2e6, 3.2, 0.0, 4) == Approx(0.01 * 0.75 * 2e6 * 3.2 / 0.05).epsilon(1e-15));
+  CHECK(paperCrushingImpulseLimit_Ns(0.02, 1.0, 1e6, 1.0, 0.01, 3) == Approx(0.02 * 1e6 / 0.05).epsilon(1e-15));
+  CHECK(contactCrushingImpulseLimit_Ns(0.01, 0.75, 2e6, 1.2, 4) == Approx(0.01 * 0.75 * 2e6 * 1.2 / 4).epsilon(1e-15));
+  CHECK(contactCrushingImpulseLimit_Ns(0.01, 0.75, 2e6, 1.2, 0) == Approx(0.01 * 0.75 * 2e6 * 1.2).epsilon(1e-15));
+}
+
+namespace {
+// Brute-force oracle of the contact area: a plane face of width w through ice of thickness h, in the vertical
+// section across the waterline (s horizontal, positive into the ice, whose edge is s = 0; z up, top face
+// z = 0). The face leaves the top plane at s = d (plan-view penetration) and runs down and back along
+// (-n_z, -n_h) (it overhangs: Sec. 5.2.1 keeps only n_z >= 0). Midpoint rule over the face's length of the
+// indicator "inside the ice slab", times w.
+double faceAreaInIce_m2(double d_m, double n_z, double w_m, double h_m) {
+  const double n_h = std::sqrt(1 - n_z * n_z);
+  const double length_m = 4 * (d_m + h_m);   // longer than any part of the face inside the slab
+  const int samples = 400000;
+  double inside_m = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = (k + 0.5) * length_m / samples;
+    const double s = d_m - n_z * t, z = -n_h * t;
+    if (s >= 0 && z >= -h_m) inside_m += length_m / samples;
+  }
+  return w_m * inside_m;
+}
+}  // namespace
+
+TEST_CASE("the contact area is the face area inside the ice: A / n_z while shallow, w h / n_h once through",
+          "[solver][crushing]") {
+  const double w = 3.0, h = 0.5;
+  // Sloping faces at 20..70 deg from the vertical, penetrations on both sides of the transition d = h n_z / n_h.
+  for (double beta_deg : {20.0, 35.0, 50.0, 70.0}) {
+    const double n_z = std::sin(beta_deg * kPi / 180), n_h = std::cos(beta_deg * kPi / 180);
+    for (double d : {0.02, 0.1, 0.3, 0.8, 2.0}) {
+      const double A = w * d;
+      const double oracle = faceAreaInIce_m2(d, n_z, w, h);
+      CHECK(crushingContactArea_m2(A, n_z, w, h) == Approx(oracle).epsilon(1e-4));
+      CHECK(crushingContactArea_m2(A, n_z, w, h) == Approx(std::min(A / n_z, w * h / n_h)).epsilon(1e-14));
+    }
+  }
+  // Vertical wall: the full-thickness strip from the first touch, whatever the penetration (the paper's
+  // cut-off case); rounding below zero counts as vertical.
+  for (double d : {1e-4, 0.1, 0.4})
+    CHECK(crushingContactArea_m2(w * d, 0.0, w, h) == Approx(faceAreaInIce_m2(d, 0.0, w, h)).epsilon(1e-4));
+  CHECK(crushingContactArea_m2(0.3, 0.0, w, h) == w * h);
+  CHECK(crushingContactArea_m2(0.3, -1e-10, w, h) == w * h);
+  // A flat bottom on the ice (n_z = 1): the plan-view overlap itself.
+  CHECK(crushingContactArea_m2(0.3, 1.0, 0.0, h) == 0.3);
 }
 
 TEST_CASE("a floe overlapping a box bow gets one patch of the analytic overlap, normal -x, and limited contacts",
@@ -99,11 +144,26 @@ TEST_CASE("a floe overlapping a box bow gets one patch of the analytic overlap, 
   CHECK((p.normal - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12);   // from the ice into the vessel
   CHECK(p.contact_count == 3);
   CHECK(p.gamma == gammaOf(w, 0));
-  CHECK(p.impulse_limit_Ns == Approx(kDt * p.gamma * kSigmaC * 3.2 / 0.05).epsilon(1e-9));   // vertical wall
+  // Vertical wall, contact model: sigma_c on the full-thickness strip w h = 4 x 0.5, shared by 3 contacts.
+  CHECK(p.width_m == Approx(4.0).epsilon(1e-12));
+  CHECK(p.contact_area_m2 == Approx(4.0 * kH).epsilon(1e-12));
+  CHECK(p.impulse_limit_Ns == Approx(kDt * p.gamma * kSigmaC * 4.0 * kH / 3).epsilon(1e-12));
   for (std::int64_t i = 0; i < 3; ++i) {
     CHECK(c.impulse_limit_Ns(i) == p.impulse_limit_Ns);
     CHECK(c.patch_id(i) == 0);
     CHECK(c.position_correction(i) == 0);
+  }
+  SECTION("the paper's model leaves the wall 20 N d / h = 96 times stronger") {
+    IceProperties paper;
+    paper.crushing_area_model = CrushingAreaModel::Paper;
+    CrushingPatches out_paper;
+    crushing.apply(w, c, out_paper, paper, kDt, kSeed, kStep);
+    REQUIRE(out_paper.patches.size() == 1);
+    const CrushingPatch& q = out_paper.patches[0];
+    CHECK(q.impulse_limit_Ns == Approx(kDt * q.gamma * kSigmaC * 3.2 / 0.05).epsilon(1e-12));
+    CHECK(q.contact_area_m2 == Approx(3 * 3.2 / 0.05).epsilon(1e-12));   // N p_lim / (dt gamma sigma_c)
+    CHECK(q.impulse_limit_Ns / p.impulse_limit_Ns == Approx(20.0 * 3 * 0.8 / kH).epsilon(1e-12));
+    CHECK(c.impulse_limit_Ns(0) == q.impulse_limit_Ns);
   }
 }
 
@@ -126,10 +186,78 @@ TEST_CASE("a floe against a sloping bow gets p_lim with n_z = sin(beta) of the f
   const CrushingPatch& p = out.patches[0];
   CHECK(p.area_m2 == Approx(0.5 * 3.0).epsilon(1e-9));
   CHECK((p.normal - Eigen::Vector3d(-std::cos(beta), 0, std::sin(beta))).norm() < 1e-12);
-  const double hand = kDt * gammaOf(w, 0) * kSigmaC * 1.5 / std::max(0.05, std::sin(beta) * 2);
-  CHECK(p.impulse_limit_Ns == Approx(hand).epsilon(1e-9));
+  // 0.5 m plan-view penetration > h n_z / n_h = 0.354 m: the face cuts through the thickness, the contact is
+  // the slant strip w h / cos(beta) over the floe's 3 m width.
+  CHECK(p.width_m == Approx(3.0).epsilon(1e-9));
+  REQUIRE(0.5 > kH * std::tan(beta));
+  CHECK(p.contact_area_m2 == Approx(3.0 * kH / std::cos(beta)).epsilon(1e-9));
+  CHECK(p.impulse_limit_Ns == Approx(kDt * gammaOf(w, 0) * kSigmaC * 3.0 * kH / std::cos(beta) / 2).epsilon(1e-9));
   CHECK(c.impulse_limit_Ns(0) == p.impulse_limit_Ns);
   CHECK(c.impulse_limit_Ns(1) == p.impulse_limit_Ns);
+  SECTION("a shallow penetration crushes A / n_z, where the paper's formula agrees") {
+    World shallow = vesselWorld(test::makeFrustumMesh(4, r_bot, r_top, z_bot, z_top, 0.25 * kPi));
+    shallow.floes.append({squareFloe(a - 0.2, a + 2.8, -1.0, 2.0)});   // 0.2 m < 0.354 m
+    CrushingPatches o1, o2;
+    crushing.apply(shallow, c, o1, IceProperties{}, kDt, kSeed, kStep);
+    IceProperties paper;
+    paper.crushing_area_model = CrushingAreaModel::Paper;
+    ContactBuffers c2 = c;
+    crushing.apply(shallow, c2, o2, paper, kDt, kSeed, kStep);
+    REQUIRE(o1.patches.size() == 1);
+    REQUIRE(o2.patches.size() == 1);
+    CHECK(o1.patches[0].contact_area_m2 == Approx(0.2 * 3.0 / std::sin(beta)).epsilon(1e-9));
+    CHECK(o1.patches[0].impulse_limit_Ns == Approx(o2.patches[0].impulse_limit_Ns).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("ice that only touches the hull gets the zero-penetration patch: w h at a wall, about 0 on a slope",
+          "[solver][crushing]") {
+  // The narrow phase keeps contacts down to -1e-10 m; an ice edge on the bow face (or a hair short of it)
+  // overlaps the section with no area. The pieces are then grown by 5 nm: a sliver with the hull's normal.
+  for (double gap : {0.0, 1e-12, 1e-10}) {
+    World w = vesselWorld(makeBoxMesh(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(10, 3, 2)));
+    w.floes.append({squareFloe(10.0 + gap, 14.0, -2, 2)});
+    ContactBuffers c;
+    for (double y : {-1.0, 1.0}) addContact(c, kVessel, floeHandle(0), {10.0, y, 0.1}, {1, 0, 0});
+    CrushingConstraint crushing(w.bodies[0]);
+    CrushingPatches out;
+    crushing.apply(w, c, out, IceProperties{}, kDt, kSeed, kStep);
+    INFO("gap " << gap << " m");
+    REQUIRE(out.patches.size() == 1);
+    const CrushingPatch& p = out.patches[0];
+    CHECK(p.area_m2 < 4.0 * 1e-8);
+    CHECK((p.normal - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12);
+    CHECK(p.width_m == Approx(4.0).epsilon(1e-8));
+    CHECK(p.impulse_limit_Ns == Approx(kDt * p.gamma * kSigmaC * 4.0 * kH / 2).epsilon(1e-8));
+    CHECK(c.patch_id(0) == 0);
+    CHECK(c.patch_id(1) == 0);
+  }
+  SECTION("a floe 1 mm away gets no patch (the narrow phase reports no such contact)") {
+    World w = vesselWorld(makeBoxMesh(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(10, 3, 2)));
+    w.floes.append({squareFloe(10.001, 14.0, -2, 2)});
+    ContactBuffers c;
+    addContact(c, kVessel, floeHandle(0), {10.0, 0, 0.1}, {1, 0, 0});
+    CrushingConstraint crushing(w.bodies[0]);
+    CrushingPatches out;
+    crushing.apply(w, c, out, IceProperties{}, kDt, kSeed, kStep);
+    CHECK(out.patches.empty());
+    CHECK(c.impulse_limit_Ns(0) == kUnlimitedImpulse);
+  }
+  SECTION("on a sloping face the touching contact is a line: its limit is about zero") {
+    const double r_bot = 2.0, r_top = 6.0, z_bot = -3.0, z_top = 1.0;
+    World cone = vesselWorld(test::makeFrustumMesh(4, r_bot, r_top, z_bot, z_top, 0.25 * kPi));
+    const double a = (r_bot + (r_top - r_bot) * (0.5 * kH - z_bot) / (z_top - z_bot)) / std::sqrt(2.0);
+    cone.floes.append({squareFloe(a, a + 3.0, -1.0, 2.0)});
+    ContactBuffers c;
+    addContact(c, kVessel, floeHandle(0), {a, 0.0, 0.0}, {1, 0, 0});
+    CrushingConstraint crushing(cone.bodies[0]);
+    CrushingPatches out;
+    crushing.apply(cone, c, out, IceProperties{}, kDt, kSeed, kStep);
+    REQUIRE(out.patches.size() == 1);
+    CHECK(out.patches[0].normal.z() > 0.5);
+    CHECK(out.patches[0].contact_area_m2 < 1e-7);   // 3 m x ~5 nm / sin(beta)
+    CHECK(c.impulse_limit_Ns(0) < 1e-7 * kDt * kSigmaC);
+  }
 }
 
 TEST_CASE("a patch whose normal points from the hull into the ice is discarded and its contacts stay unlimited",
@@ -173,6 +301,22 @@ TEST_CASE("unbreakable and small floes and ice-ice contacts are left alone", "[s
   }
   CHECK(c.patch_id(3) == 0);
   CHECK(c.position_correction(3) == 0);
+  SECTION("with fracture off the size criterion alone picks the floes that crush") {
+    // The field generators flag no floe kFloeBreakable when <breakable> is false; crushing still limits the
+    // loads of the floes above L_breakable h^2 (floe 0 here), never of the small one (floe 1).
+    IceProperties no_fracture;
+    no_fracture.breakable = false;
+    CrushingPatches o;
+    crushing.apply(w, c, o, no_fracture, kDt, kSeed, kStep);
+    REQUIRE(o.patches.size() == 2);
+    CHECK(o.patches[0].floe_index == 0);
+    CHECK(o.patches[1].floe_index == 2);
+    CHECK(c.patch_id(0) == 0);
+    CHECK(c.impulse_limit_Ns(0) == o.patches[0].impulse_limit_Ns);
+    CHECK(c.impulse_limit_Ns(1) == kUnlimitedImpulse);
+    CHECK(c.patch_id(1) == -1);
+    CHECK(c.position_correction(1) == 1);
+  }
 }
 
 TEST_CASE("contacts go to the patch with the nearest load point, each patch counting its own", "[solver][crushing]") {
@@ -200,7 +344,14 @@ TEST_CASE("contacts go to the patch with the nearest load point, each patch coun
   CounterRng rng(kSeed, RandomStream::CrushingGamma, kStep, w.floes.id(0));
   CHECK(out.patches[0].gamma == rng.uniform(0.5, 1.0));
   CHECK(out.patches[1].gamma == rng.uniform(0.5, 1.0));
-  CHECK(c.impulse_limit_Ns(1) == Approx(kDt * out.patches[1 - north].gamma * kSigmaC * 1.5 / 0.05).epsilon(1e-12));
+  // Each patch is a 1 m x 1.5 m corner of floe around a demi-hull's bow, its edges on the bow face (1.5 m) and
+  // the inner side face (1 m): the length-weighted normal leans by atan(1 / 1.5) and the width is the
+  // rectangle's extent across it, (1.5 * 1.5 + 1 * 1) / sqrt(1.5^2 + 1) = sqrt(3.25) m. Vertical faces: the
+  // contact model limits each to sigma_c w h.
+  const double w_corner = std::sqrt(3.25);
+  CHECK(out.patches[1 - north].width_m == Approx(w_corner).epsilon(1e-9));
+  CHECK(c.impulse_limit_Ns(1) == Approx(kDt * out.patches[1 - north].gamma * kSigmaC * w_corner * kH).epsilon(1e-9));
+  CHECK(c.impulse_limit_Ns(0) == Approx(kDt * out.patches[north].gamma * kSigmaC * w_corner * kH / 2).epsilon(1e-9));
 }
 
 TEST_CASE("a concave floe and the level ice clip against their convex pieces: the overlap area is exact",
@@ -253,7 +404,12 @@ TEST_CASE("a concave floe and the level ice clip against their convex pieces: th
   const int north = out.patches[1].load_point_m.y() > 0 ? 1 : 2;
   CHECK(out.patches[north].contact_count == 1);
   CHECK(out.patches[3 - north].contact_count == 0);
-  CHECK(out.patches[north].impulse_limit_Ns == Approx(kDt * out.patches[north].gamma * 3e6 * 1.0 / 0.05).epsilon(1e-9));
+  // Each level-ice patch is 0.5 m x 2 m with 2 m on the bow face and 0.5 m on a side face (|y| = 3): the
+  // length-weighted normal is along (2, +-0.5) and the width across it sqrt(2^2 + 0.5^2) m; vertical faces, so
+  // sigma_c acts on w h with the LevelIce default thickness 0.5 m.
+  const double w_sheet = std::sqrt(4.25);
+  CHECK(out.patches[north].width_m == Approx(w_sheet).epsilon(1e-9));
+  CHECK(out.patches[north].impulse_limit_Ns == Approx(kDt * out.patches[north].gamma * 3e6 * w_sheet * 0.5).epsilon(1e-9));
   CHECK(c.patch_id(1) == north);
   CHECK(c.impulse_limit_Ns(1) == out.patches[north].impulse_limit_Ns);
   CHECK(c.position_correction(1) == 0);

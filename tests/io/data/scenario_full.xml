@@ -46,6 +46,7 @@
       <split_length_factor>2.5</split_length_factor>
       <narrowness_ratio>4</narrowness_ratio>
       <geometric_scale>0.025</geometric_scale>
+      <crushing_area_model>paper</crushing_area_model>
     </ice>
     <fluid>
       <density_kgpm3>1000</density_kgpm3>
