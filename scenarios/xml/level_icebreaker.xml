@@ -1,15 +1,23 @@
 <?xml version="1.0"?>
 <!--
   level_icebreaker — an icebreaker (built-in "ship" hull, 100 x 20 x 7 m, stem angle 25 deg, waterline entrance
-  half-angle 30 deg) running free into level ice 0.8 m thick under constant thrust. The mean resistance over
-  the steady part is compared with the Lindqvist (1989) formula of PHYSICS.md §4 in docs/validation.md, over
-  several thicknesses and speeds (vary <thickness_m> and <thrust_force_N>, or use a sweep).
+  half-angle 30 deg) towed by the carriage at a constant 2 m/s into level ice 0.8 m thick. Towing (Sec. 4.2)
+  holds the speed, so the mean ice load on the hull over the steady part is the level-ice resistance; it is
+  compared with the Lindqvist (1989) formula of PHYSICS.md §4 in docs/validation.md over several thicknesses
+  and speeds (scenarios/sweeps/lindqvist.xml, tools/validate_lindqvist.sh).
+
+  The waterline stem is 54.6 m ahead of the centre of mass, so the bow meets the ice edge (x = 120 m) after
+  5.4 m; 78 s at 2 m/s take the bow 150 m = 1.5 L into the ice: the steady window of docs/validation.md is the
+  last 0.5 L (about ten breaking cycles). Catto's angular drag (Sec. 5.3.1, first option) instead of the
+  quadratic "viscous" one: with the viscous torque, small wedges (< 1 m^2 at h = 0.5 m) spinning against the
+  hull made every 0.5 m run diverge within 15 s (docs/validation.md, "Stability").
 -->
 <scenario>
-  <description>Icebreaker running free in level ice</description>
+  <description>Icebreaker towed at constant speed through level ice (Lindqvist comparison)</description>
   <simulation>
     <time_step_s>0.02</time_step_s>
-    <duration_s>60</duration_s>
+    <duration_s>78</duration_s>
+    <solver_iterations>20</solver_iterations>
     <seed>19</seed>
   </simulation>
   <scene>
@@ -17,7 +25,6 @@
       <builtin_hull type="ship" length_m="100" beam_m="20" draft_m="7" depth_m="12" stem_angle_deg="25"
                     entrance_half_angle_deg="30"/>
       <initial_position_m x="60" y="0" z="-1"/>
-      <initial_velocity_mps x="2" y="0" z="0"/>
     </vessel>
     <tank>
       <length_m>600</length_m>
@@ -32,21 +39,25 @@
       <!-- full scale: the paper's model-scale fracture thresholds scaled by 40 -->
       <geometric_scale>40</geometric_scale>
     </ice>
+    <fluid>
+      <angular_drag_model>catto</angular_drag_model>
+      <angular_drag_coefficient>0.1</angular_drag_coefficient>
+    </fluid>
     <contact>
       <ice_structure><static_friction>0.1</static_friction><kinetic_friction>0.1</kinetic_friction></ice_structure>
     </contact>
     <ice_field kind="level">
-      <x_min_m>115</x_min_m>
+      <x_min_m>120</x_min_m>
       <x_max_m>590</x_max_m>
       <y_min_m>-39</y_min_m>
       <y_max_m>39</y_max_m>
     </ice_field>
-    <simulation_type kind="free_running">
-      <thrust_force_N x="1.5e6" y="0" z="0"/>
+    <simulation_type kind="towing">
+      <towing><speed_mps>2</speed_mps></towing>
     </simulation_type>
   </scene>
   <output>
     <directory>icetank-out/level_icebreaker</directory>
-    <snapshot_interval_steps>50</snapshot_interval_steps>
+    <snapshot_interval_steps>250</snapshot_interval_steps>
   </output>
 </scenario>

@@ -1,6 +1,8 @@
 # tests/fracture: suites of this stage (icetank_add_test_suite, see tests/CMakeLists.txt).
 icetank_add_test_suite(test_plate_formulas SOURCES test_plate_formulas.cpp LIBS icetank_fracture)
 icetank_add_test_suite(test_level_ice_resistance SOURCES test_level_ice_resistance.cpp LIBS icetank_fracture)
+# The short towed level-ice run of docs/validation.md (needs the whole library: scenario, simulation).
+icetank_add_test_suite(test_level_ice_towing SOURCES test_level_ice_towing.cpp LIBS icetank_library)
 icetank_add_test_suite(test_crack_geometry SOURCES test_crack_geometry.cpp LIBS icetank_fracture)
 icetank_add_test_suite(test_polygon_cleaning SOURCES test_polygon_cleaning.cpp LIBS icetank_fracture)
 icetank_add_test_suite(test_splitting SOURCES test_splitting.cpp LIBS icetank_fracture)

@@ -47,3 +47,26 @@ TEST_CASE("the bending term scales with h^1.5 over sqrt(E) and with the flexural
   const double ra = lindqvistResistance(hull(), a, 0).bending_N, rb = lindqvistResistance(hull(), b, 0).bending_N;
   CHECK(rb / ra == Approx(3 * std::pow(2.0, 1.5) / 2.0).epsilon(1e-13));
 }
+
+TEST_CASE("Lindqvist's resistance of the level_icebreaker hull matches a hand evaluation", "[fracture][lindqvist]") {
+  // The hull and ice of docs/validation.md (L = 100, B = 20, T = 7 m, phi = 25 deg, alpha = 30 deg, mu = 0.1,
+  // sigma_f = 0.5 MPa, E = 5 GPa) at h = 0.8 m. Oracle: tools/validate_lindqvist.py (Python, double
+  // precision, its own --self-test checks it on the case above), which makes the table of docs/validation.md.
+  LindqvistHull h;
+  h.length_m = 100;
+  h.beam_m = 20;
+  h.draft_m = 7;
+  h.stem_angle_rad = 25 * M_PI / 180;
+  h.entrance_half_angle_rad = 30 * M_PI / 180;
+  LindqvistIce ice;
+  ice.thickness_m = 0.8;
+  CHECK(lindqvistNormalAngle_rad(h) == Approx(0.7505451866153325).epsilon(1e-13));
+  const LindqvistResistance r1 = lindqvistResistance(h, ice, 1.0), r3 = lindqvistResistance(h, ice, 3.0);
+  CHECK(r1.crushing_N == Approx(100229.87774542306).epsilon(1e-12));
+  CHECK(r1.bending_N == Approx(39533.744230236814).epsilon(1e-12));
+  CHECK(r1.submersion_N == Approx(226653.2145147995).epsilon(1e-12));
+  CHECK(r1.total_N == Approx(504285.93479032756).epsilon(1e-12));
+  CHECK(r3.total_N == Approx(780024.131390064).epsilon(1e-12));
+  // The speed correction is linear in v: R(2) is the mean of R(1) and R(3).
+  CHECK(lindqvistResistance(h, ice, 2.0).total_N == Approx(0.5 * (r1.total_N + r3.total_N)).epsilon(1e-13));
+}

@@ -1,0 +1,211 @@
+#!/usr/bin/python3
+"""Level-ice resistance of icetank towing runs against Lindqvist (1989) (docs/validation.md).
+
+    tools/validate_lindqvist.py ICE_SWEEP_DIR [--open-water OW_SWEEP_DIR] [--window-start 1.0]
+                                [--window-end 1.5] [--plot FILE.png] [--self-test]
+
+ICE_SWEEP_DIR is the output of `icetank sweep scenarios/sweeps/lindqvist.xml`, OW_SWEEP_DIR that of
+`lindqvist_open_water.xml`. For every run (run_NNNN/result.h5) the script
+
+  1. reads the scenario that ran (root attribute scenario_xml): hull, ice, friction, towing speed;
+  2. finds the steady window: the bow meets the ice edge at the first step with a contact force (the towed
+     hull moves only along x, so the bow's penetration into the ice is x_CoM(t) - x_CoM(first contact));
+     the window is penetration in [window-start, window-end] x L (default 1.0 L .. 1.5 L: the whole hull
+     is in the broken channel, the broken ice has had one ship length to reach the bottom);
+  3. averages over the window: the ice resistance R = -mean(contact_force_x) (the ice load on the hull),
+     and, as a cross-check, the towing force in ice minus the towing force in open water at the same speed
+     (mean joint_force_x of the open-water run, whose drag law has no memory);
+  4. evaluates PHYSICS.md §4 (Lindqvist) for the same hull and ice and prints one markdown table row per run.
+
+--self-test evaluates the formula on the PHYSICS.md test case and compares it with the values that
+tests/fracture/test_level_ice_resistance.cpp checks the C++ implementation against; exit status 1 on mismatch.
+Needs only Debian packages: python3-h5py, python3-numpy (python3-matplotlib for --plot).
+"""
+import argparse
+import math
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+G = 9.81
+
+
+def lindqvist(L, B, T, phi, alpha, h, v, mu, sigma_f, E, nu, rho_i, rho_w, g=G):
+    """(R_c, R_b, R_s, R) of PHYSICS.md §4 [N]; angles in rad, speed v in m/s."""
+    psi = math.atan(math.tan(phi) / math.sin(alpha))
+    rc = 0.5 * sigma_f * h * h * (math.tan(phi) + mu * math.cos(phi) / math.cos(psi)) / (
+        1.0 - mu * math.sin(phi) / math.cos(psi))
+    rb = (27.0 / 64.0 * sigma_f * B * h ** 1.5 / math.sqrt(E / (12.0 * (1.0 - nu * nu) * g * rho_w))
+          * (math.tan(psi) + mu * math.cos(phi) / (math.sin(alpha) * math.cos(psi))) * (1.0 + 1.0 / math.cos(psi)))
+    root = math.sqrt(1.0 / math.sin(phi) ** 2 + 1.0 / math.tan(alpha) ** 2)
+    rs = (rho_w - rho_i) * g * h * B * (T * (B + T) / (B + 2.0 * T) + mu * (
+        0.7 * L - T / math.tan(phi) - B / (4.0 * math.tan(alpha)) + T * math.cos(phi) * math.cos(psi) * root))
+    speed_b = 1.0 + 1.4 * v / math.sqrt(g * h)
+    speed_s = 1.0 + 9.4 * v / math.sqrt(g * L)
+    return rc, rb, rs, (rc + rb) * speed_b + rs * speed_s, speed_b, speed_s
+
+
+def self_test():
+    # Oracle: the values tests/fracture/test_level_ice_resistance.cpp checks the C++ code against
+    # (L = 100, B = 20, T = 6 m, phi = 30 deg, alpha = 25 deg, h = 1 m, sigma_f = 0.5 MPa, E = 5 GPa, mu = 0.1).
+    r = lindqvist(100, 20, 6, math.radians(30), math.radians(25), 1.0, 2.0, 0.1, 5e5, 5e9, 0.3, 900, 1025)
+    want = (197730.48381424672, 91204.79047414193, 261522.7312538755, 965733.6495586137)
+    ok = all(abs(a - b) <= 1e-9 * abs(b) for a, b in zip(r[:4], want))
+    print("self-test", "ok" if ok else "FAILED", [f"{x:.6f}" for x in r[:4]])
+    return ok
+
+
+def text(root, path, default=None):
+    e = root.find(path)
+    if e is None or e.text is None or not e.text.strip():
+        if default is None:
+            raise SystemExit(f"scenario has no {path}")
+        return default
+    return float(e.text)
+
+
+def scenario_parameters(xml_text):
+    root = ET.fromstring(xml_text)
+    hull = root.find("scene/vessel/builtin_hull")
+    if hull is None or hull.get("type") != "ship":
+        raise SystemExit("the comparison needs the built-in 'ship' hull (scene/vessel/builtin_hull type=\"ship\")")
+    p = {
+        "L": float(hull.get("length_m")), "B": float(hull.get("beam_m")), "T": float(hull.get("draft_m")),
+        "phi": math.radians(float(hull.get("stem_angle_deg", 25))),
+        "alpha": math.radians(float(hull.get("entrance_half_angle_deg", 22.5))),
+        "h": text(root, "scene/ice/thickness_m"),
+        "sigma_f": text(root, "scene/ice/flexural_strength_Pa", 5e5),
+        "E": text(root, "scene/ice/youngs_modulus_Pa", 5e9),
+        "nu": text(root, "scene/ice/poisson_ratio", 0.3),
+        "rho_i": text(root, "scene/ice/density_kgpm3", 900.0),
+        "rho_w": text(root, "scene/fluid/density_kgpm3", 1025.0),
+        "mu": text(root, "scene/contact/ice_structure/kinetic_friction", 0.1),
+        "v": text(root, "scene/simulation_type/towing/speed_mps"),
+    }
+    kind = root.find("scene/ice_field")
+    p["ice"] = kind is not None and kind.get("kind") == "level"
+    return p
+
+
+def runs(sweep_dir):
+    names = sorted(d for d in os.listdir(sweep_dir) if d.startswith("run_"))
+    for d in names:
+        path = os.path.join(sweep_dir, d, "result.h5")
+        if not os.path.exists(os.path.join(sweep_dir, d, "DONE")):
+            print(f"# {d}: not complete ({open(os.path.join(sweep_dir, d, 'FAILED')).read().strip()[:200]})"
+                  if os.path.exists(os.path.join(sweep_dir, d, "FAILED")) else f"# {d}: not complete")
+            continue
+        yield d, path
+
+
+def measure(path, window, np, h5py):
+    with h5py.File(path, "r") as f:
+        xml_text = f.attrs["scenario_xml"]
+        if isinstance(xml_text, bytes):
+            xml_text = xml_text.decode()
+        p = scenario_parameters(xml_text)
+        t = f["/timeseries/time_s"][...]
+        x = f["/timeseries/position_m"][:, 0]
+        vx = f["/timeseries/velocity_mps"][:, 0]
+        cf = f["/timeseries/contact_force_N"][...]
+        jf = f["/timeseries/joint_force_N"][:, 0]
+        ev = f["/events/fracture"]
+        ev_t = ev["time_s"][...] if "time_s" in ev else np.zeros(0)
+        ev_sheet = ev["level_ice"][...] >= 0 if "level_ice" in ev else np.zeros(0, bool)
+    m = {"p": p, "joint_all": float(np.mean(jf)), "v_mean_all": float(np.mean(vx))}
+    if not p["ice"]:
+        return m
+    touching = np.nonzero(np.linalg.norm(cf, axis=1) > 0)[0]
+    if touching.size == 0:
+        raise SystemExit(f"{path}: the hull never touches the ice")
+    x0 = x[touching[0]]
+    pen = x - x0
+    sel = (pen >= window[0] * p["L"]) & (pen <= window[1] * p["L"])
+    if np.count_nonzero(sel) < 10:
+        raise SystemExit(f"{path}: the bow reaches only {pen[-1]:.1f} m into the ice; the window needs "
+                         f"{window[1] * p['L']:.1f} m (longer duration_s)")
+    t0, t1 = t[sel][0], t[sel][-1]
+    r = -cf[sel, 0]
+    # Standard error of the mean from block means (the load is strongly autocorrelated): 10 blocks.
+    blocks = np.array_split(r, 10)
+    bm = np.array([b.mean() for b in blocks])
+    m.update({
+        "R": float(r.mean()), "R_std": float(r.std()), "R_sem": float(bm.std(ddof=1) / math.sqrt(len(bm))),
+        "Fz": float(cf[sel, 2].mean()), "joint": float(jf[sel].mean()), "v_mean": float(vx[sel].mean()),
+        "window_m": (float(pen[sel][0]), float(pen[sel][-1])), "window_s": (float(t0), float(t1)),
+        "sheet_events": int(np.count_nonzero((ev_t >= t0) & (ev_t <= t1) & ev_sheet)),
+        "floe_events": int(np.count_nonzero((ev_t >= t0) & (ev_t <= t1) & ~ev_sheet)),
+        "distance_m": float(pen[sel][-1] - pen[sel][0]),
+    })
+    return m
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("ice_dir", nargs="?")
+    ap.add_argument("--open-water", dest="ow_dir")
+    ap.add_argument("--window-start", type=float, default=1.0, help="window start, bow penetration / L")
+    ap.add_argument("--window-end", type=float, default=1.5, help="window end, bow penetration / L")
+    ap.add_argument("--plot", help="PNG: simulated and Lindqvist resistance against thickness, per speed")
+    ap.add_argument("--self-test", action="store_true")
+    a = ap.parse_args()
+    if a.self_test:
+        return 0 if self_test() else 1
+    if not a.ice_dir:
+        ap.error("ICE_SWEEP_DIR is required (or --self-test)")
+    if not self_test():
+        return 1
+    import h5py
+    import numpy as np
+
+    ow = {}
+    if a.ow_dir:
+        for name, path in runs(a.ow_dir):
+            m = measure(path, None, np, h5py)
+            ow[round(m["p"]["v"], 9)] = m["joint_all"]
+    rows = []
+    for name, path in runs(a.ice_dir):
+        m = measure(path, (a.window_start, a.window_end), np, h5py)
+        p = m["p"]
+        rc, rb, rs, R, kb, ks = lindqvist(p["L"], p["B"], p["T"], p["phi"], p["alpha"], p["h"], p["v"], p["mu"],
+                                          p["sigma_f"], p["E"], p["nu"], p["rho_i"], p["rho_w"])
+        tow = m["joint"] - ow[round(p["v"], 9)] if round(p["v"], 9) in ow else float("nan")
+        rows.append((name, p, m, rc, rb, rs, R, kb, ks, tow))
+
+    print(f"# window: bow {a.window_start:g} L .. {a.window_end:g} L into the ice; forces in kN")
+    print("| run | h [m] | v [m/s] | window [s] | sheet breaks | breaks/m | R_sim = -mean Fx,ice [kN] "
+          "| ± sem | tow - open water [kN] | R_c [kN] | R_b [kN] | R_s [kN] | (R_c+R_b)·k_b | R_s·k_s "
+          "| R_Lindqvist [kN] | ratio |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name, p, m, rc, rb, rs, R, kb, ks, tow in rows:
+        print(f"| {name[4:]} | {p['h']:g} | {p['v']:g} | {m['window_s'][0]:.0f}–{m['window_s'][1]:.0f} "
+              f"| {m['sheet_events']} | {m['sheet_events'] / m['distance_m']:.2f} | {m['R'] / 1e3:.0f} "
+              f"| {m['R_sem'] / 1e3:.0f} | {tow / 1e3:.0f} | {rc / 1e3:.0f} | {rb / 1e3:.0f} | {rs / 1e3:.0f} "
+              f"| {(rc + rb) * kb / 1e3:.0f} | {rs * ks / 1e3:.0f} | {R / 1e3:.0f} | {m['R'] / R:.2f} |")
+    if ow:
+        print("# open-water towing force [kN]: " + ", ".join(f"{v:g} m/s: {f / 1e3:.1f}" for v, f in sorted(ow.items())))
+    if a.plot and rows:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        speeds = sorted({r[1]["v"] for r in rows})
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for k, v in enumerate(speeds):
+            sub = sorted((r for r in rows if r[1]["v"] == v), key=lambda r: r[1]["h"])
+            hs = [r[1]["h"] for r in sub]
+            col = f"C{k}"
+            ax.errorbar(hs, [r[2]["R"] / 1e3 for r in sub], yerr=[r[2]["R_sem"] / 1e3 for r in sub], fmt="o-",
+                        color=col, label=f"icetank, {v:g} m/s")
+            ax.plot(hs, [r[6] / 1e3 for r in sub], "--", color=col, label=f"Lindqvist, {v:g} m/s")
+        ax.set_xlabel("ice thickness h [m]")
+        ax.set_ylabel("level-ice resistance [kN]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=110)
+        print(f"# plot: {a.plot}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
