@@ -32,19 +32,19 @@ void applyGravityToBodies(World& world) {
     if (b.isDynamic()) b.force_N += b.mass_kg * world.env.gravity_mps2;
 }
 
-void applyFluidToBodies(World& world) {
+void applyFluidToBodies(World& world, double implicit_drag_dt_s) {
   for (RigidBody& b : world.bodies) {
     if (b.motion == MotionType::Static || !b.fluid_mesh) continue;
-    const FluidLoad load = computeFluidLoad(b, world.env);
+    const FluidLoad load = computeFluidLoad(b, world.env, b.isDynamic() ? implicit_drag_dt_s : 0.0);
     b.force_N += load.force_N;
     b.torque_Nm += load.torque_Nm;
   }
 }
 
-void applyGravityAndFluid(World& world) {
-  applyFloeGravityAndFluid(world.floes, world.env, world.ice_materials);
+void applyGravityAndFluid(World& world, double implicit_drag_dt_s) {
+  applyFloeGravityAndFluid(world.floes, world.env, world.ice_materials, implicit_drag_dt_s);
   applyGravityToBodies(world);
-  applyFluidToBodies(world);
+  applyFluidToBodies(world, implicit_drag_dt_s);
 }
 
 void applyThrust(RigidBody& body, const Eigen::Vector3d& force_body_N, const Eigen::Vector3d& torque_body_Nm) {

@@ -19,11 +19,14 @@ void applyFloeGravity(FloeBuffers& floes, const Eigen::Vector3d& gravity_mps2);
 // f += m g for every dynamic rigid body (static and kinematic bodies have no weight to carry).
 void applyGravityToBodies(World& world);
 
-// Buoyancy, drag and angular drag (Sec. 5.3.1) on every non-static rigid body with a fluid mesh.
-void applyFluidToBodies(World& world);
+// Buoyancy, drag and angular drag (Sec. 5.3.1) on every non-static rigid body with a fluid mesh;
+// implicit_drag_dt_s > 0 makes the drag of dynamic bodies linearly implicit over that step
+// (kernels/fluid_forces.hpp).
+void applyFluidToBodies(World& world, double implicit_drag_dt_s = 0);
 
-// Gravity and fluid loads of the whole world: floes (one fused kernel) and rigid bodies.
-void applyGravityAndFluid(World& world);
+// Gravity and fluid loads of the whole world: floes (one fused kernel) and rigid bodies. The simulation
+// passes its time step, so drag is linearly implicit; 0 gives the paper's explicit drag.
+void applyGravityAndFluid(World& world, double implicit_drag_dt_s = 0);
 
 // Thrust given in the vessel frame [N, N m]: adds q * f and q * tau (the paper's R^T f with its
 // world -> body R) at the centre of mass. The free-running and DP modes call it each step.

@@ -52,15 +52,29 @@ FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, c
   const Eigen::Vector3d u_c = s.velocity_mps + s.angular_velocity_radps.cross(arm) - env.current_mps;
   const double area_coeff = env.form_drag_coefficient * sums.projected_area_m2 +
                             env.skin_drag_coefficient * sums.wetted_area_m2;
-  out.drag_N = (-0.5 * rho * u_c.norm() * area_coeff) * u_c;
+  // Both drags are -k x with k >= 0 (k depends on |x| for the quadratic laws). Linearly implicit over the
+  // step (header): -k x / (1 + k dt / m), which never reverses x within a step, however stiff k dt / m is.
+  const double k_lin = 0.5 * rho * u_c.norm() * area_coeff;
+  const double lin_factor = s.implicit_dt_s > 0 && s.mass_kg > 0 ? 1.0 / (1.0 + k_lin * s.implicit_dt_s / s.mass_kg) : 1.0;
+  out.drag_N = (-k_lin * lin_factor) * u_c;
   const Eigen::Vector3d& w = s.angular_velocity_radps;
   const double l = s.avg_length_m;
+  double k_ang = 0;
   if (env.angular_drag_model == AngularDragModel::Catto) {
     const double fraction = s.total_volume_m3 > 0.0 ? sums.volume_m3 / s.total_volume_m3 : 0.0;
-    out.drag_torque_Nm = (-s.mass_kg * fraction * env.angular_drag_coefficient * l * l) * w;
+    k_ang = s.mass_kg * fraction * env.angular_drag_coefficient * l * l;
   } else {
-    out.drag_torque_Nm = (-0.5 * rho * env.angular_drag_coefficient * sums.wetted_area_m2 * l * l * l * w.norm()) * w;
+    k_ang = 0.5 * rho * env.angular_drag_coefficient * sums.wetted_area_m2 * l * l * l * w.norm();
   }
+  double ang_factor = 1.0;
+  const double w2 = w.squaredNorm();
+  if (s.implicit_dt_s > 0 && w2 > 0 && s.inertia_body_kgm2.minCoeff() > 0) {
+    // Moment of inertia about the spin axis: w_b^T diag(I) w_b / |w|^2, w_b the spin in the body frame.
+    const Eigen::Vector3d w_body = b.R.transpose() * w;
+    const double I_axis = w_body.cwiseProduct(w_body).dot(s.inertia_body_kgm2) / w2;
+    ang_factor = 1.0 / (1.0 + k_ang * s.implicit_dt_s / I_axis);
+  }
+  out.drag_torque_Nm = (-k_ang * ang_factor) * w;
   out.force_N = out.buoyancy_N + out.drag_N;
   out.torque_Nm = out.drag_torque_Nm + arm.cross(out.force_N);
   return out;
@@ -158,7 +172,7 @@ FluidLoad computeMeshFluidLoad(const TriangleMesh& mesh, const FluidBodyState& s
   return assemble(sums, b, state, env);
 }
 
-FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env) {
+FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env, double implicit_drag_dt_s) {
   if (!body.fluid_mesh) {
     FluidLoad none;
     none.center_of_buoyancy_m = body.position_m;
@@ -172,6 +186,10 @@ FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env) {
   s.mass_kg = body.mass_kg;
   s.total_volume_m3 = body.fluid_mesh_volume_m3 > 0 ? body.fluid_mesh_volume_m3 : meshVolume(*body.fluid_mesh);
   s.avg_length_m = body.fluid_mesh_avg_length_m > 0 ? body.fluid_mesh_avg_length_m : meshAverageLength(*body.fluid_mesh);
+  if (body.inv_mass_perkg > 0 && body.inv_inertia_body_perkgm2.minCoeff() > 0) {
+    s.implicit_dt_s = implicit_drag_dt_s;
+    s.inertia_body_kgm2 = body.inv_inertia_body_perkgm2.cwiseInverse();
+  }
   return computeMeshFluidLoad(*body.fluid_mesh, s, env);
 }
 
@@ -193,14 +211,15 @@ struct FloeFluidViews {
   Buffer<std::uint32_t> voff;
   Vec2Buffer verts;
   Buffer<double> thick, area, mass;
+  Vec3Buffer inv_inertia;
   Kokkos::View<double* [6]> moments;
 
   explicit FloeFluidViews(const FloeBuffers& f)
       : pos(f.position_m), vel(f.velocity_mps), omega(f.angular_velocity_radps), ori(f.orientation),
         voff(f.vertex_offset), verts(f.vertices_m), thick(f.thickness_m), area(f.area_m2), mass(f.mass_kg),
-        moments(f.waterplane_moments) {}
+        inv_inertia(f.inv_inertia_body_perkgm2), moments(f.waterplane_moments) {}
 
-  FluidLoad load(Index i, const Environment& env, PrismFluidPath path) const {
+  FluidLoad load(Index i, const Environment& env, PrismFluidPath path, double implicit_drag_dt_s) const {
     const std::uint32_t begin = voff(i);
     const int nv = static_cast<int>(voff(i + 1) - begin);
     const auto vertex = [&](int k) { return Eigen::Vector2d(verts(begin + k, 0), verts(begin + k, 1)); };
@@ -213,6 +232,8 @@ struct FloeFluidViews {
     s.mass_kg = mass(i);
     s.total_volume_m3 = area(i) * h;
     s.avg_length_m = moments(i, 5);
+    s.implicit_dt_s = implicit_drag_dt_s;
+    s.inertia_body_kgm2 = Eigen::Vector3d(1.0 / inv_inertia(i, 0), 1.0 / inv_inertia(i, 1), 1.0 / inv_inertia(i, 2));
     // The floe's body frame is its outline's centroid and principal axes: Sx = Sy = Ixy = 0.
     detail::OutlineMoments m;
     m.area_m2 = area(i);
@@ -227,12 +248,13 @@ struct FloeFluidViews {
 };
 }  // namespace
 
-FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env, PrismFluidPath path) {
-  return FloeFluidViews(floes).load(i, env, path);
+FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env, PrismFluidPath path,
+                                double implicit_drag_dt_s) {
+  return FloeFluidViews(floes).load(i, env, path, implicit_drag_dt_s);
 }
 
 void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials,
-                              PrismFluidPath path) {
+                              double implicit_drag_dt_s, PrismFluidPath path) {
   const Index n = floes.size();
   const auto material = floes.material;
   const std::size_t n_materials = materials.size();
@@ -257,7 +279,7 @@ void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const 
     Eigen::Vector3d f = mass(i) * e.gravity_mps2;
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
     if (pos(i, 2) - radius(i) < 0.0) {   // else entirely above the water: gravity only
-      const FluidLoad load = views.load(i, e, path);
+      const FluidLoad load = views.load(i, e, path, implicit_drag_dt_s);
       f += load.force_N;
       tau += load.torque_Nm;
     }

@@ -13,6 +13,14 @@
 //   tau_drag = -m (V_sub / V) C_a l_avg^2 Omega                     (Catto, C_a in 1/s), or
 //   tau_drag = -1/2 rho_w C_a A_sub l_avg^3 |Omega| Omega           (viscous, C_a non-dimensional)
 //
+// Drag is linearly implicit when a time step is given (implicit_drag_dt_s > 0): each drag is -k x with
+// k >= 0 (x = u_c or Omega; k grows with |x| for the quadratic laws) and is applied as -k x / (1 + k dt / M),
+// M the mass or the moment of inertia about the spin axis. That is the backward-Euler step of dx/dt = -k x / M
+// with k frozen: identical to first order for small k dt / M, and it can never reverse x within a step. The
+// explicit law made tiny wedges squeezed between hull and ice spin up with alternating sign until the run
+// diverged (viscous model, level ice at 0.5 m); for the pure quadratic spin decay the step is even exact:
+// w_{n+1} = w_n / (1 + c |w_n| dt / I) is the solution of I dw/dt = -c |w| w (tests/kernels/test_fluid_dynamics).
+//
 // The paper's per-triangle "velocity projection" is read here as the frontal area A_proj times |u|, which
 // makes f_drag the usual quadratic law 1/2 rho C A u^2 (the printed formula is not dimensionally
 // consistent). As in the paper, the faces are projected on the direction û of the centre-of-mass velocity
@@ -58,6 +66,8 @@ struct FluidBodyState {
   double mass_kg = 0;                      // m of the Catto angular drag
   double total_volume_m3 = 0;              // V of the Catto angular drag (whole closed shape)
   double avg_length_m = 0;                 // l_avg = (dx + dy + dz) / 3 of the body-frame bounding box
+  double implicit_dt_s = 0;                // > 0: linearly implicit drag over this step (header comment)
+  Eigen::Vector3d inertia_body_kgm2 = Eigen::Vector3d::Zero();   // principal moments; for the implicit drag
 };
 
 // How a prism's submerged sums are computed: the closed form where it applies (default), or always the face
@@ -67,7 +77,8 @@ enum class PrismFluidPath { ClosedFormWhenFloating, AlwaysClip };
 // Sec. 5.3.1 for a rigid body with a closed fluid mesh (body frame). Uses the body's cached
 // fluid_mesh_volume_m3 and fluid_mesh_avg_length_m, or computes them when they are zero.
 // A body without a fluid mesh gets a zero load.
-FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env);
+// implicit_drag_dt_s > 0 makes the drag linearly implicit over that step for a dynamic body (header comment).
+FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env, double implicit_drag_dt_s = 0);
 
 // The same for any closed, outward-wound triangle mesh given in the body frame.
 FluidLoad computeMeshFluidLoad(const TriangleMesh& mesh_body_m, const FluidBodyState& state, const Environment& env);
@@ -80,12 +91,15 @@ FluidLoad computePrismFluidLoad(const Eigen::Vector2d* outline_body_m, int n_ver
 // The fluid load of floe i from the floe buffers (the scalar version of the kernel below, for tests and
 // diagnostics).
 FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const Environment& env,
-                                PrismFluidPath path = PrismFluidPath::ClosedFormWhenFloating);
+                                PrismFluidPath path = PrismFluidPath::ClosedFormWhenFloating,
+                                double implicit_drag_dt_s = 0);
 
 // Parallel kernel "icetank::fluid::floes": ADDS gravity m g and the fluid load of every floe to force_N and
 // torque_Nm. `materials` must hold every floe's material index (checked; std::invalid_argument otherwise);
 // the mass comes from the floe buffers, which derived it from the floe's density on append.
+// implicit_drag_dt_s: the step for the linearly implicit drag (0: explicit, as the paper).
 void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials,
+                              double implicit_drag_dt_s = 0,
                               PrismFluidPath path = PrismFluidPath::ClosedFormWhenFloating);
 
 // Enclosed volume [m^3] of a closed, outward-wound mesh (signed tetrahedra; negative if wound inward).

@@ -81,14 +81,14 @@ int main(int argc, char** argv) {
   for (const PrismFluidPath path : {PrismFluidPath::AlwaysClip, PrismFluidPath::ClosedFormWhenFloating}) {
     for (int threads : {1, 2}) {
       runtime.setThreads(threads);
-      applyFloeGravityAndFluid(floes, env, materials, path);   // warm-up
+      applyFloeGravityAndFluid(floes, env, materials, 0.0, path);   // warm-up
       double best = 1e300;
       std::uint64_t hash = 0;
       for (int r = 0; r < reps; ++r) {
         for (std::int64_t i = 0; i < floes.size(); ++i)
           for (int c = 0; c < 3; ++c) floes.force_N(i, c) = floes.torque_Nm(i, c) = 0;
         const double t0 = nowSeconds();
-        applyFloeGravityAndFluid(floes, env, materials, path);
+        applyFloeGravityAndFluid(floes, env, materials, 0.0, path);
         best = std::min(best, nowSeconds() - t0);
         hash = hashLoads(floes);
       }

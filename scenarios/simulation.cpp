@@ -127,7 +127,7 @@ void Simulation::applyExternalLoads(double dt) {
     w.env.current_mps = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) * s.current0_mps;
   }
   clearLoads(w);
-  applyGravityAndFluid(w);
+  applyGravityAndFluid(w, dt);   // drag linearly implicit over the step (kernels/fluid_forces.hpp)
   record_.thrust_force_N.setZero();
   record_.thrust_torque_Nm.setZero();
   record_.mooring_force_N.setZero();

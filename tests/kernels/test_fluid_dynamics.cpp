@@ -114,3 +114,39 @@ TEST_CASE("a floe at rest in a current is carried towards the current speed as t
   CHECK(w.floes.velocity_mps(0, 0) > 0.95 * u_c);
   CHECK(std::abs(w.floes.velocity_mps(0, 1)) < 1e-9);
 }
+
+TEST_CASE("a spinning floe's viscous angular drag decays the spin as the exact solution, even where explicit drag "
+          "would reverse it", "[kernels][fluid][integration]") {
+  // I dw/dt = -c |w| w about the vertical principal axis has w(t) = w0 / (1 + c w0 t / I), and the linearly
+  // implicit drag step w -> w / (1 + c |w| dt / I) is exactly that map (kernels/fluid_forces.hpp).
+  const double a = 0.5, h = 0.1, w0 = 40, dt = 0.02;
+  const double z_eq = floeEquilibriumCenterZ(h, kRhoIce, kRhoWater);
+  World w = floeWorld(a, h, z_eq);
+  w.env.current_mps.setZero();
+  w.env.angular_drag_model = AngularDragModel::Viscous;
+  w.env.angular_drag_coefficient = 1.0;
+  const double draft = h * kRhoIce / kRhoWater;
+  const double A_sub = a * a + 4 * a * draft, l = (2 * a + h) / 3;
+  const double c = 0.5 * kRhoWater * w.env.angular_drag_coefficient * A_sub * l * l * l;
+  const double m = kRhoIce * a * a * h, I_z = m * (a * a + a * a) / 12;
+  REQUIRE(c * w0 * dt / I_z > 2);   // explicit drag overshoots: the spin would reverse and grow
+
+  SECTION("implicit: the exact decay") {
+    store3(w.floes.angular_velocity_radps, 0, Eigen::Vector3d(0, 0, w0));
+    for (int n = 1; n <= 200; ++n) {
+      clearLoads(w);
+      applyGravityAndFluid(w, dt);
+      integrateVelocities(w, dt);
+      integratePositions(w, dt);
+      const double exact = w0 / (1 + c * w0 * n * dt / I_z);
+      REQUIRE(w.floes.angular_velocity_radps(0, 2) == Approx(exact).epsilon(1e-6));
+    }
+  }
+  SECTION("explicit (the paper's): one step reverses the spin") {
+    store3(w.floes.angular_velocity_radps, 0, Eigen::Vector3d(0, 0, w0));
+    clearLoads(w);
+    applyGravityAndFluid(w);
+    integrateVelocities(w, dt);
+    CHECK(w.floes.angular_velocity_radps(0, 2) < -w0);
+  }
+}
