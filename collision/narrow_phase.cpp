@@ -25,6 +25,18 @@ bool axisLess(std::uint64_t xa, std::uint64_t xb, std::uint32_t xp, std::uint64_
   return xp < yp;
 }
 
+// A convex floe's one piece is its outline, whose sphere about the body origin is kept in the floe buffers;
+// other pieces compute theirs.
+void pieceBoundingSphere(const World& world, const BodyPieces& body, const ConvexShape& shape, Eigen::Vector3d& c,
+                         double& r) {
+  if (!isRigid(body.handle) && !body.floe_pieces) {
+    c = body.p;
+    r = world.floes.bounding_radius_m(handleIndex(body.handle));
+    return;
+  }
+  boundingSphere(shape, c, r);
+}
+
 ContactPair rigidSide(BodyRole role) {
   return role == BodyRole::Wall || role == BodyRole::LevelIce ? ContactPair::IceBoundary : ContactPair::IceStructure;
 }
@@ -49,15 +61,26 @@ void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vecto
   t2 = n.cross(t1);
 }
 
-const NarrowPhase::AxisEntry* NarrowPhase::findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces) const {
-  const auto it = std::lower_bound(axis_cache_.begin(), axis_cache_.end(), 0, [&](const AxisEntry& e, int) {
-    return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, pieces);
-  });
+const NarrowPhase::AxisEntry* NarrowPhase::findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces,
+                                                    std::size_t& cursor) const {
+  const auto less = [&](const AxisEntry& e) { return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, pieces); };
+  const std::size_t n = axis_cache_.size();
+  // Gallop from the cursor (entries before it are smaller than every later key of this block), then bisect.
+  std::size_t lo = cursor, step = 1;
+  while (lo + step < n && less(axis_cache_[lo + step])) {
+    lo += step;
+    step *= 2;
+  }
+  const auto first = axis_cache_.begin() + static_cast<std::ptrdiff_t>(std::min(lo, n));
+  const auto last = axis_cache_.begin() + static_cast<std::ptrdiff_t>(std::min(lo + step + 1, n));
+  const auto it = std::partition_point(first, last, less);
+  cursor = static_cast<std::size_t>(it - axis_cache_.begin());
   if (it == axis_cache_.end() || it->key_a != ka || it->key_b != kb || it->pieces != pieces) return nullptr;
   return &*it;
 }
 
-void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& block) const {
+void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& block,
+                              std::size_t& axis_cursor) const {
   const BodyPieces A = bodyPieces(world, pair.a);
   const BodyPieces B = bodyPieces(world, pair.b);
   const std::uint64_t ka = stableKey(world, pair.a), kb = stableKey(world, pair.b);
@@ -66,12 +89,12 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
     const ConvexShape sa = pieceShape(A, pa);
     Eigen::Vector3d ca;
     double ra;
-    boundingSphere(sa, ca, ra);
+    pieceBoundingSphere(world, A, sa, ca, ra);
     for (int pb = 0; pb < B.count; ++pb) {
       const ConvexShape sb = pieceShape(B, pb);
       Eigen::Vector3d cb;
       double rb;
-      boundingSphere(sb, cb, rb);
+      pieceBoundingSphere(world, B, sb, cb, rb);
       const double reach = ra + rb + kContactBreaking_m;
       if ((ca - cb).squaredNorm() > reach * reach) continue;
       ++block.stats.piece_pairs;
@@ -79,7 +102,7 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
       Eigen::Vector3d hint_axis;
       const Eigen::Vector3d* hint = nullptr;
       if (options_.use_axis_cache) {
-        if (const AxisEntry* e = findAxis(ka, kb, pieces)) {
+        if (const AxisEntry* e = findAxis(ka, kb, pieces, axis_cursor)) {
           hint_axis = Eigen::Vector3d(e->axis[0], e->axis[1], e->axis[2]);
           hint = &hint_axis;
         }
@@ -88,7 +111,10 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
       block.stats.axes_tested += sat.axes_tested;
       if (sat.separated) {
         if (hint && sat.axes_tested == 1) ++block.stats.cache_early_outs;
-        if (options_.use_axis_cache) block.axes.push_back({ka, kb, pieces, {sat.axis.x(), sat.axis.y(), sat.axis.z()}});
+        if (options_.use_axis_cache)
+          block.axes.push_back({ka, kb, pieces,
+                                {static_cast<float>(sat.axis.x()), static_cast<float>(sat.axis.y()),
+                                 static_cast<float>(sat.axis.z())}});
         continue;
       }
       Manifold m;
@@ -132,7 +158,15 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
     blk.contacts.clear();
     blk.axes.clear();
     blk.stats = Stats{};
-    for (Index i = begin; i < end; ++i) processPair(world, pp[i], blk);
+    std::size_t cursor = 0;
+    if (options_.use_axis_cache && begin < end) {   // the block's first key: one search, then walk forwards
+      const std::uint64_t ka = stableKey(world, pp[begin].a), kb = stableKey(world, pp[begin].b);
+      cursor = static_cast<std::size_t>(
+          std::partition_point(axis_cache_.begin(), axis_cache_.end(),
+                               [&](const AxisEntry& e) { return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, 0); }) -
+          axis_cache_.begin());
+    }
+    for (Index i = begin; i < end; ++i) processPair(world, pp[i], blk, cursor);
   });
 
   // 2. Scan the block counts (rows, manifolds) and sum the counters in block order.

@@ -65,10 +65,12 @@ class NarrowPhase {
   double bytesHeld() const;
 
  private:
+  // A separating axis of last step's pair. The axis is only a hint tested first (any direction that
+  // separates proves separation, and the test itself runs in double), so float keeps the entry at 32 bytes.
   struct AxisEntry {
     std::uint64_t key_a, key_b;
     std::uint32_t pieces;   // piece_a << 16 | piece_b
-    double axis[3];
+    float axis[3];
   };
   struct Staged {
     BodyHandle a, b;
@@ -84,8 +86,10 @@ class NarrowPhase {
     std::vector<AxisEntry> axes;
     Stats stats;
   };
-  void processPair(const World& world, const BodyPair& pair, Block& block) const;
-  const AxisEntry* findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces) const;
+  // `axis_cursor`: position in axis_cache_ at or before this pair's entry. Pairs arrive in key order, so each
+  // block of pairs walks the cache forwards (a galloping search from the cursor) instead of searching it all.
+  void processPair(const World& world, const BodyPair& pair, Block& block, std::size_t& axis_cursor) const;
+  const AxisEntry* findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces, std::size_t& cursor) const;
 
   Options options_;
   Stats stats_;

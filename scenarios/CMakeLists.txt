@@ -30,7 +30,8 @@ target_sources(icetank_scenarios PRIVATE
   icefield/ice_field.cpp icefield/field_validation.cpp icefield/field_stats.cpp icefield/field_svg.cpp
   icefield/convex_polygon.cpp icefield/spatial_grid.cpp icefield/candidate_polygon.cpp
   icefield/property_distributions.cpp icefield/size_distribution.cpp icefield/level_ice.cpp
-  icefield/random_field.cpp icefield/grid_field.cpp icefield/size_distributed_field.cpp icefield/dense_field.cpp)
+  icefield/random_field.cpp icefield/grid_field.cpp icefield/size_distributed_field.cpp icefield/dense_field.cpp
+  icefield/spatial_order.cpp)
 # Benchmark scenes (perf/ drivers and collision tests): its own small target so that users of these scenes
 # need not build the whole scenario library; icetank_scenarios re-exports it.
 add_library(icetank_bench_scenes STATIC bench_scenes.cpp)

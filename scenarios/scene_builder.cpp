@@ -1,4 +1,5 @@
 #include "scenarios/scene_builder.hpp"
+#include "scenarios/icefield/spatial_order.hpp"
 
 #include "io/input_error.hpp"
 #include "io/obj_mesh.hpp"
@@ -189,6 +190,9 @@ World buildWorld(const Scenario& sc, SceneInfo& info) {
     for (FloeSpec& f : field.floes) {
       if (f.velocity_mps.isZero()) f.velocity_mps = s.fluid.ice_initial_velocity_mps;
     }
+    // Generated fields enter the world in Z order (neighbours in space near in memory, see
+    // icefield/spatial_order.hpp); a floe file keeps its own order, so its floes keep their indices.
+    if (s.ice_field.kind != IceFieldSpec::Kind::File) icefield::sortSpatially(field.floes, field.nominal_size_m);
     w.floes.append(field.floes, 0.0);
     for (LevelIce& li : field.level_ice) {
       RigidBody b;

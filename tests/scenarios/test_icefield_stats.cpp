@@ -4,6 +4,8 @@
 #include "io/floe_file.hpp"
 #include "io/input_error.hpp"
 #include "scenarios/icefield/ice_field.hpp"
+#include "scenarios/icefield/spatial_order.hpp"
+#include "kernels/geometry/polygon.hpp"
 #include "test_icefield_oracles.hpp"
 
 #include <cstdio>
@@ -77,4 +79,51 @@ TEST_CASE("a generated field written as a floe file reads back as the file field
     CHECK(test::shoelaceArea(back.floes[i].outline_world_m) == Approx(test::shoelaceArea(r.floes[i].outline_world_m)).epsilon(1e-12));
     CHECK(back.floes[i].thickness_m == r.floes[i].thickness_m);
   }
+}
+
+TEST_CASE("generated fields are stored in Z order of their centres, as a permutation of the generator's floes",
+          "[scenarios][icefield]") {
+  // Oracle: the Morton codes recomputed from the stored floes are non-decreasing, and the sorting only
+  // permutes (same count, same total area as the unsorted generator output).
+  std::vector<FloeSpec> floes;
+  for (int k = 0; k < 500; ++k) {   // scattered order: a multiplicative hash of the grid index
+    const int cell = (k * 7919) % 500;
+    const double x = 3.0 * (cell % 25), y = 3.0 * (cell / 25);
+    FloeSpec f;
+    f.outline_world_m = {{x, y}, {x + 2, y}, {x + 2, y + 1 + 0.001 * k}, {x, y + 1}};
+    floes.push_back(f);
+  }
+  double area_before = 0;
+  for (const FloeSpec& f : floes) area_before += signedArea(f.outline_world_m);
+  std::vector<Eigen::Vector2d> sizes(floes.size());
+  for (std::size_t k = 0; k < sizes.size(); ++k) sizes[k] = Eigen::Vector2d(static_cast<double>(k), 0);
+  const std::vector<FloeSpec> original = floes;
+  icefield::sortSpatially(floes, sizes);
+  REQUIRE(floes.size() == 500);
+  double area_after = 0;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  std::vector<Eigen::Vector2d> centres;
+  for (const FloeSpec& f : floes) {
+    area_after += signedArea(f.outline_world_m);
+    Eigen::Vector2d a = f.outline_world_m[0], b = a;
+    for (const auto& v : f.outline_world_m) {
+      a = a.cwiseMin(v);
+      b = b.cwiseMax(v);
+    }
+    centres.push_back(0.5 * (a + b));
+    lo = lo.cwiseMin(centres.back());
+    hi = hi.cwiseMax(centres.back());
+  }
+  CHECK(area_after == Approx(area_before).epsilon(1e-14));
+  for (std::size_t k = 1; k < centres.size(); ++k)
+    CHECK(icefield::mortonCode2d(centres[k - 1].x(), centres[k - 1].y(), lo, hi) <=
+          icefield::mortonCode2d(centres[k].x(), centres[k].y(), lo, hi));
+  // The per-floe column moved with its floe.
+  for (std::size_t k = 0; k < floes.size(); ++k)
+    CHECK(floes[k].outline_world_m == original[static_cast<std::size_t>(sizes[k].x())].outline_world_m);
+  // Neighbours in memory are neighbours in space: consecutive centres are close on average (a 25 x 20 grid
+  // of 3 m cells; the scattered input averaged tens of metres).
+  double step_sum = 0;
+  for (std::size_t k = 1; k < centres.size(); ++k) step_sum += (centres[k] - centres[k - 1]).norm();
+  CHECK(step_sum / 499.0 < 6.0);
 }
