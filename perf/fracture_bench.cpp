@@ -6,10 +6,10 @@
 // Prints machine-readable lines; the baseline is the same batch at 1 thread in the same process
 // (speedup_vs_1_thread), and the hash shows that both produce the same batch bit for bit.
 #include "fracture/fracture.hpp"
-#include "fracture/plate_formulas.hpp"
 #include "io/scenario.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
+#include "scenarios/bench_fracture_scene.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -40,45 +40,6 @@ std::uint64_t hashResult(const FractureResult& r) {
   return h;
 }
 
-// Floes of 8-14 m (h = 0.5 m, R_bending ~ 3.7 m) on a grid; patches on their bottom edges with vertical loads
-// between 0.3 and 4 times the bending load, so the batch mixes no fracture, splitting and bending.
-void buildField(int n_floes, World& w, CrushingPatches& patches) {
-  w.env.water_density_kgpm3 = 1025;
-  w.ice_materials = {IceMaterial{900, 5e9, 0.3}};
-  const double h = 0.5, area = 0.5;
-  const PlateProperties plate = plateProperties(h, 5e9, 0.3, 1025, 9.81);
-  const double p_star = 5e5 * M_PI * h * h / (6 * wedgeStressFactor(loadRadius_m(area) / characteristicLength_m(plate)));
-  std::vector<FloeSpec> specs;
-  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n_floes))));
-  for (int i = 0; i < n_floes; ++i) {
-    CounterRng rng(2024, RandomStream::IceField, 0, static_cast<std::uint64_t>(i));
-    const double x0 = 20.0 * (i % cols), y0 = 20.0 * (i / cols);
-    const double wdt = rng.uniform(8, 14), hgt = rng.uniform(8, 14);
-    FloeSpec s;
-    s.outline_world_m = {{x0, y0}, {x0 + wdt, y0}, {x0 + wdt, y0 + hgt}, {x0 + 0.3 * wdt, y0 + 0.8 * hgt}, {x0, y0 + hgt}};
-    s.thickness_m = h;
-    s.flags = kFloeBreakable;
-    s.velocity_mps = Eigen::Vector3d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0);
-    specs.push_back(s);
-  }
-  w.floes.append(specs);
-  for (std::int64_t f = 0; f < w.floes.size(); ++f) {
-    CounterRng rng(7, RandomStream::IceField, 1, static_cast<std::uint64_t>(f));
-    const Polygon2& o = specs[static_cast<std::size_t>(f)].outline_world_m;
-    for (int k = 0; k < (f % 4 == 0 ? 2 : 1); ++k) {
-      CrushingPatch p;
-      p.ice = floeHandle(f);
-      p.floe_index = f;
-      p.area_m2 = area;
-      p.load_point_m = Eigen::Vector3d(rng.uniform(o[0].x() + 0.5, o[1].x() - 0.5), o[0].y() + 0.3, 0);
-      p.normal = Eigen::Vector3d(rng.uniform(-0.5, 0.5), -1, 1).normalized();
-      const double P = rng.uniform(0.3, 4.0) * p_star;
-      p.force_N = Eigen::Vector3d(0, 0.5 * P, -P);
-      patches.patches.push_back(p);
-    }
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,7 +53,9 @@ int main(int argc, char** argv) {
   Runtime runtime(threads);
   World w;
   CrushingPatches patches;
-  buildField(floes, w, patches);
+  FractureBenchOptions scene;
+  scene.floes = floes;
+  makeFractureBenchScene(scene, w, patches);
   const FractureSettings settings = fractureSettingsFrom(IceProperties{});
   double base_ms = 0;
   for (int t : {1, threads}) {

@@ -57,7 +57,7 @@ struct World {
   int vessel = -1;     // index into bodies, -1 when there is none
   int carriage = -1;   // kinematic towing carriage, -1 when not towing
   Environment env;
-  std::vector<IceMaterial> ice_materials{IceMaterial{}};
+  std::vector<IceMaterial> ice_materials = std::vector<IceMaterial>(1);   // one default material
   ContactProperties contact[3];   // indexed by ContactPair
   double time_s = 0;
   std::int64_t step = 0;

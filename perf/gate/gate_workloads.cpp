@@ -12,7 +12,6 @@
 #include "collision/contact_cache.hpp"
 #include "collision/hull_slicer.hpp"
 #include "fracture/fracture.hpp"
-#include "fracture/plate_formulas.hpp"
 #include "io/result_writer.hpp"
 #include "kernels/fluid_forces.hpp"
 #include "kernels/math/orientation.hpp"
@@ -20,6 +19,7 @@
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
 #include "collision/narrow_phase.hpp"
+#include "scenarios/bench_fracture_scene.hpp"
 #include "scenarios/bench_scenes.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/hulls.hpp"
@@ -213,40 +213,15 @@ void slicing() {
 }
 
 void fracture() {
-  // perf/fracture_bench's grid of breakable 8-14 m floes, one or two loaded patches each.
+  // perf/fracture_bench's scene, small: 40 floes on 7 columns, one loaded patch each, at rest.
   World w;
-  w.env.water_density_kgpm3 = 1025;
-  w.ice_materials = {IceMaterial{900, 5e9, 0.3}};
-  const double h = 0.5, area = 0.5;
-  const PlateProperties plate = plateProperties(h, 5e9, 0.3, 1025, 9.81);
-  const double p_star = 5e5 * M_PI * h * h / (6 * wedgeStressFactor(loadRadius_m(area) / characteristicLength_m(plate)));
-  std::vector<FloeSpec> specs;
-  const int n = 40;
-  for (int i = 0; i < n; ++i) {
-    CounterRng rng(2024, RandomStream::IceField, 0, static_cast<std::uint64_t>(i));
-    const double x0 = 20.0 * (i % 7), y0 = 20.0 * (i / 7);
-    const double wd = rng.uniform(8, 14), hg = rng.uniform(8, 14);
-    FloeSpec s;
-    s.outline_world_m = {{x0, y0}, {x0 + wd, y0}, {x0 + wd, y0 + hg}, {x0 + 0.3 * wd, y0 + 0.8 * hg}, {x0, y0 + hg}};
-    s.thickness_m = h;
-    s.flags = kFloeBreakable;
-    specs.push_back(s);
-  }
-  w.floes.append(specs);
   CrushingPatches patches;
-  for (std::int64_t f = 0; f < w.floes.size(); ++f) {
-    CounterRng rng(7, RandomStream::IceField, 1, static_cast<std::uint64_t>(f));
-    const Polygon2& o = specs[static_cast<std::size_t>(f)].outline_world_m;
-    CrushingPatch p;
-    p.ice = floeHandle(f);
-    p.floe_index = f;
-    p.area_m2 = area;
-    p.load_point_m = Eigen::Vector3d(rng.uniform(o[0].x() + 0.5, o[1].x() - 0.5), o[0].y() + 0.3, 0);
-    p.normal = Eigen::Vector3d(rng.uniform(-0.5, 0.5), -1, 1).normalized();
-    const double P = rng.uniform(0.3, 4.0) * p_star;
-    p.force_N = Eigen::Vector3d(0, 0.5 * P, -P);
-    patches.patches.push_back(p);
-  }
+  FractureBenchOptions scene;
+  scene.floes = 40;
+  scene.columns = 7;
+  scene.two_patches_every = 0;
+  scene.drift = false;
+  makeFractureBenchScene(scene, w, patches);
   const FractureSettings settings = fractureSettingsFrom(IceProperties{});
   FractureResult r;
   {

@@ -11,7 +11,7 @@ icetank_add_test_suite(test_icefield_properties SOURCES test_icefield_properties
 icetank_add_test_suite(test_icefield_validation SOURCES test_icefield_validation.cpp LIBS icetank_scenarios)
 icetank_add_test_suite(test_icefield_stats SOURCES test_icefield_stats.cpp LIBS icetank_scenarios)
 icetank_add_test_suite(test_hulls SOURCES test_hulls.cpp LIBS icetank_scenarios)
-icetank_add_test_suite(test_bench_scenes SOURCES test_bench_scenes.cpp LIBS icetank_bench_scenes)
+icetank_add_test_suite(test_bench_scenes SOURCES test_bench_scenes.cpp LIBS icetank_scenarios)
 icetank_add_test_suite(test_sweep_plan SOURCES test_sweep_plan.cpp LIBS icetank_sweep)
 icetank_add_test_suite(test_simulation_types SOURCES test_simulation_types.cpp LIBS icetank_library)
 # Crushing end to end (issue 5): vertical wall vs sloping wall, contact vs paper area model.

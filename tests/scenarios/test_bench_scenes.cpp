@@ -4,9 +4,12 @@
 #include <catch2/catch.hpp>
 
 #include "kernels/geometry/polygon.hpp"
+#include "fracture/plate_formulas.hpp"
+#include "scenarios/bench_fracture_scene.hpp"
 #include "scenarios/bench_scenes.hpp"
 
 #include <algorithm>
+#include <memory>
 
 using namespace icetank;
 
@@ -108,4 +111,29 @@ TEST_CASE("the same seed gives the same benchmark field and another seed a diffe
   for (const auto& f : a) vertices += f.outline_world_m.size();
   CHECK(w.floes.vertices_m.extent(0) == vertices);
   CHECK(w.floes.capacity() == 300);
+}
+
+TEST_CASE("the fracture benchmark scene loads every floe between 0.3 and 4 times the bending load",
+          "[scenarios][bench_scenes]") {
+  World w;
+  CrushingPatches patches;
+  FractureBenchOptions o;
+  o.floes = 40;
+  makeFractureBenchScene(o, w, patches);
+  REQUIRE(w.floes.size() == 40);
+  CHECK(patches.patches.size() == 40 + 10);   // a second patch on every 4th floe
+  // P* of PHYSICS.md §2 for h = 0.5 m, E = 5 GPa, nu = 0.3, sigma_f = 0.5 MPa, load area 0.5 m^2.
+  const PlateProperties plate = plateProperties(0.5, 5e9, 0.3, 1025, 9.81);
+  const double p_star = 5e5 * M_PI * 0.25 / (6 * wedgeStressFactor(loadRadius_m(0.5) / characteristicLength_m(plate)));
+  for (const CrushingPatch& p : patches.patches) {
+    CHECK(-p.force_N.z() >= 0.3 * p_star);
+    CHECK(-p.force_N.z() <= 4.0 * p_star);
+    CHECK(p.floe_index >= 0);
+    CHECK((w.floes.flags(p.floe_index) & kFloeBreakable) != 0);
+  }
+  CrushingPatches again;
+  const auto w2 = std::make_unique<World>();
+  makeFractureBenchScene(o, *w2, again);
+  CHECK(again.patches.size() == patches.patches.size());
+  CHECK(again.patches.back().force_N == patches.patches.back().force_N);   // deterministic
 }

@@ -124,9 +124,9 @@ TEST_CASE("mooring: the static offset under a constant force matches the spread'
   // Quadratic drag hardly damps the slow surge oscillation (period 2 pi sqrt(m / K) = 40 s), so the static
   // offset is the centre of the oscillation: the mean of its extremes over the last two periods.
   double x_min = 1e300, x_max = -1e300, f_min = 1e300, f_max = -1e300;
-  for (int k = 0; k < 3000; ++k) {
+  for (int n = 0; n < 3000; ++n) {
     sim.step();
-    if (k < 2000) continue;
+    if (n < 2000) continue;
     const StepRecord& r = sim.lastRecord();
     x_min = std::min(x_min, r.position_m.x() - 500);
     x_max = std::max(x_max, r.position_m.x() - 500);
