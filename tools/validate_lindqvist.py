@@ -2,7 +2,8 @@
 """Level-ice resistance of icetank towing runs against Lindqvist (1989) (docs/validation.md).
 
     tools/validate_lindqvist.py ICE_SWEEP_DIR [--open-water OW_SWEEP_DIR] [--window-start 1.0]
-                                [--window-end 1.5] [--plot FILE.png] [--self-test]
+                                [--window-end 1.5] [--profile SECONDS] [--plot FILE.png] [--self-test]
+    tools/validate_lindqvist.py SWEEP_DIR --spin
 
 ICE_SWEEP_DIR is the output of `icetank sweep scenarios/sweeps/lindqvist.xml`, OW_SWEEP_DIR that of
 `lindqvist_open_water.xml`. For every run (run_NNNN/result.h5) the script
@@ -15,7 +16,18 @@ ICE_SWEEP_DIR is the output of `icetank sweep scenarios/sweeps/lindqvist.xml`, O
   3. averages over the window: the ice resistance R = -mean(contact_force_x) (the ice load on the hull),
      and, as a cross-check, the towing force in ice minus the towing force in open water at the same speed
      (mean joint_force_x of the open-water run, whose drag law has no memory);
-  4. evaluates PHYSICS.md §4 (Lindqvist) for the same hull and ice and prints one markdown table row per run.
+  4. evaluates PHYSICS.md §4 (Lindqvist) for the same hull and ice and prints one markdown table row per run,
+     ending with R_sim / ((R_c + R_b) k_b) (the load against Lindqvist's breaking term alone, the measure of
+     the bow-entry window 0.1 .. 0.15 L that tests/fracture/test_level_ice_towing.cpp checks) and the mean
+     vertical ice load on the hull over R_sim (positive: the ice pushes the hull up);
+  5. prints the heave over the window (mean z_CoM, rms of v_z) next to tow - open water - R_sim: the
+     fluid drag in ice minus that in open water, which grows with the heave motion (docs/validation.md);
+  6. with --profile SECONDS, prints for every run the means of R over consecutive blocks of SECONDS from the
+     first contact, each with the bow penetration it spans (how the load builds up to the steady window).
+
+--spin reports, instead of the table, how far every run got (steps, simulated time) and the largest floe
+angular speed |omega| in its snapshots, with the floe, time and the angular drag model (the stability check of
+docs/validation.md; needs snapshot_interval_steps > 0).
 
 --self-test evaluates the formula on the PHYSICS.md test case and compares it with the values that
 tests/fracture/test_level_ice_resistance.cpp checks the C++ implementation against; exit status 1 on mismatch.
@@ -98,7 +110,7 @@ def runs(sweep_dir):
         yield d, path
 
 
-def measure(path, window, np, h5py):
+def measure(path, window, np, h5py, profile_s=None):
     with h5py.File(path, "r") as f:
         xml_text = f.attrs["scenario_xml"]
         if isinstance(xml_text, bytes):
@@ -107,12 +119,14 @@ def measure(path, window, np, h5py):
         t = f["/timeseries/time_s"][...]
         x = f["/timeseries/position_m"][:, 0]
         vx = f["/timeseries/velocity_mps"][:, 0]
+        z = f["/timeseries/position_m"][:, 2]
+        vz = f["/timeseries/velocity_mps"][:, 2]
         cf = f["/timeseries/contact_force_N"][...]
         jf = f["/timeseries/joint_force_N"][:, 0]
         ev = f["/events/fracture"]
         ev_t = ev["time_s"][...] if "time_s" in ev else np.zeros(0)
         ev_sheet = ev["level_ice"][...] >= 0 if "level_ice" in ev else np.zeros(0, bool)
-    m = {"p": p, "joint_all": float(np.mean(jf)), "v_mean_all": float(np.mean(vx))}
+    m = {"p": p, "joint_all": float(np.mean(jf)), "v_mean_all": float(np.mean(vx)), "z_end": float(z[-1])}
     if not p["ice"]:
         return m
     touching = np.nonzero(np.linalg.norm(cf, axis=1) > 0)[0]
@@ -120,6 +134,15 @@ def measure(path, window, np, h5py):
         raise SystemExit(f"{path}: the hull never touches the ice")
     x0 = x[touching[0]]
     pen = x - x0
+    if profile_s:
+        # Blocks of profile_s seconds from the first contact: mean ice resistance and the penetration spanned.
+        k0 = touching[0]
+        edges = np.arange(t[k0], t[-1] + 1e-9, profile_s)
+        m["profile"] = []
+        for a, b in zip(edges[:-1], edges[1:]):
+            blk = (t >= a) & (t < b)
+            if np.count_nonzero(blk):
+                m["profile"].append((float(pen[blk][0]), float(pen[blk][-1]), float(-cf[blk, 0].mean())))
     sel = (pen >= window[0] * p["L"]) & (pen <= window[1] * p["L"])
     if np.count_nonzero(sel) < 10:
         raise SystemExit(f"{path}: the bow reaches only {pen[-1]:.1f} m into the ice; the window needs "
@@ -136,8 +159,41 @@ def measure(path, window, np, h5py):
         "sheet_events": int(np.count_nonzero((ev_t >= t0) & (ev_t <= t1) & ev_sheet)),
         "floe_events": int(np.count_nonzero((ev_t >= t0) & (ev_t <= t1) & ~ev_sheet)),
         "distance_m": float(pen[sel][-1] - pen[sel][0]),
+        "z_mean": float(z[sel].mean()), "vz_rms": float(np.sqrt(np.mean(vz[sel] ** 2))),
     })
     return m
+
+
+def spin(path, np, h5py):
+    """(steps, t_end, max |omega| [rad/s], floe id, time [s], angular drag model, |omega| of that floe in the
+    snapshots before and after [rad/s]) of one run."""
+    with h5py.File(path, "r") as f:
+        xml_text = f.attrs["scenario_xml"]
+        if isinstance(xml_text, bytes):
+            xml_text = xml_text.decode()
+        model = ET.fromstring(xml_text).findtext("scene/fluid/angular_drag_model", "viscous").strip()
+        t = f["/timeseries/time_s"][...]
+        dt = float(f.attrs["time_step_s"])
+        names = sorted(f["/snapshots"].keys(), key=int)
+        best = (0.0, -1, float("nan"), -1)
+        for j, k in enumerate(names):
+            w = f["/snapshots"][k]["angular_velocity_radps"][...]
+            if w.size == 0:
+                continue
+            n = np.linalg.norm(w, axis=1)
+            i = int(np.argmax(n))
+            if n[i] > best[0]:
+                best = (float(n[i]), int(f["/snapshots"][k]["id"][i]), int(k) * dt, j)
+
+        def floe_spin(j):   # |omega| of the record floe in snapshot j (nan: no such snapshot or floe)
+            if best[1] < 0 or not 0 <= j < len(names):
+                return float("nan")
+            snap = f["/snapshots"][names[j]]
+            hit = np.nonzero(snap["id"][...] == best[1])[0]
+            return float(np.linalg.norm(snap["angular_velocity_radps"][hit[0]])) if hit.size else float("nan")
+
+        around = (floe_spin(best[3] - 1), floe_spin(best[3] + 1))
+    return len(t), float(t[-1]), best[0], best[1], best[2], model, around
 
 
 def main():
@@ -146,7 +202,10 @@ def main():
     ap.add_argument("--open-water", dest="ow_dir")
     ap.add_argument("--window-start", type=float, default=1.0, help="window start, bow penetration / L")
     ap.add_argument("--window-end", type=float, default=1.5, help="window end, bow penetration / L")
+    ap.add_argument("--profile", type=float, metavar="SECONDS",
+                    help="also print block means of R over SECONDS-long blocks from the first contact")
     ap.add_argument("--plot", help="PNG: simulated and Lindqvist resistance against thickness, per speed")
+    ap.add_argument("--spin", action="store_true", help="report run length and the largest floe |omega| only")
     ap.add_argument("--self-test", action="store_true")
     a = ap.parse_args()
     if a.self_test:
@@ -158,14 +217,22 @@ def main():
     import h5py
     import numpy as np
 
-    ow = {}
+    if a.spin:
+        for name, path in runs(a.ice_dir):
+            n, t_end, w, fid, tw, model, around = spin(path, np, h5py)
+            print(f"# spin {name[4:]}: {model} angular drag, {n} steps to t = {t_end:.2f} s, "
+                  + (f"largest floe |omega| {w:.2f} rad/s (floe {fid}, t = {tw:.2f} s; {around[0]:.2f} and "
+                     f"{around[1]:.2f} rad/s in the snapshots before and after)" if fid >= 0 else "no floe snapshots"))
+        return 0
+    ow, ow_z = {}, {}
     if a.ow_dir:
         for name, path in runs(a.ow_dir):
             m = measure(path, None, np, h5py)
             ow[round(m["p"]["v"], 9)] = m["joint_all"]
+            ow_z[round(m["p"]["v"], 9)] = m["z_end"]
     rows = []
     for name, path in runs(a.ice_dir):
-        m = measure(path, (a.window_start, a.window_end), np, h5py)
+        m = measure(path, (a.window_start, a.window_end), np, h5py, a.profile)
         p = m["p"]
         rc, rb, rs, R, kb, ks = lindqvist(p["L"], p["B"], p["T"], p["phi"], p["alpha"], p["h"], p["v"], p["mu"],
                                           p["sigma_f"], p["E"], p["nu"], p["rho_i"], p["rho_w"])
@@ -175,13 +242,24 @@ def main():
     print(f"# window: bow {a.window_start:g} L .. {a.window_end:g} L into the ice; forces in kN")
     print("| run | h [m] | v [m/s] | window [s] | sheet breaks | breaks/m | R_sim = -mean Fx,ice [kN] "
           "| ± sem | tow - open water [kN] | R_c [kN] | R_b [kN] | R_s [kN] | (R_c+R_b)·k_b | R_s·k_s "
-          "| R_Lindqvist [kN] | ratio |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| R_Lindqvist [kN] | ratio | R_sim / (R_c+R_b)·k_b | F_z,ice / R_sim (up > 0) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name, p, m, rc, rb, rs, R, kb, ks, tow in rows:
         print(f"| {name[4:]} | {p['h']:g} | {p['v']:g} | {m['window_s'][0]:.0f}–{m['window_s'][1]:.0f} "
               f"| {m['sheet_events']} | {m['sheet_events'] / m['distance_m']:.2f} | {m['R'] / 1e3:.0f} "
               f"| {m['R_sem'] / 1e3:.0f} | {tow / 1e3:.0f} | {rc / 1e3:.0f} | {rb / 1e3:.0f} | {rs / 1e3:.0f} "
-              f"| {(rc + rb) * kb / 1e3:.0f} | {rs * ks / 1e3:.0f} | {R / 1e3:.0f} | {m['R'] / R:.2f} |")
+              f"| {(rc + rb) * kb / 1e3:.0f} | {rs * ks / 1e3:.0f} | {R / 1e3:.0f} | {m['R'] / R:.2f} "
+              f"| {m['R'] / ((rc + rb) * kb):.2f} | {m['Fz'] / m['R']:.2f} |")
+    for name, p, m, *rest in rows:
+        tow = rest[-1]
+        print(f"# heave {name[4:]} (h {p['h']:g} m, v {p['v']:g} m/s): mean z_CoM {m['z_mean']:.3f} m"
+              + (f" (open water {ow_z[round(p['v'], 9)]:.3f} m)" if round(p['v'], 9) in ow_z else "")
+              + f", rms v_z {m['vz_rms']:.3f} m/s"
+              + (f", tow - open water - R_sim {(tow - m['R']) / 1e3:.0f} kN" if math.isfinite(tow) else ""))
+    for name, p, m, *_ in rows:
+        if "profile" in m:
+            print(f"# profile {name[4:]} (h {p['h']:g} m, v {p['v']:g} m/s), {a.profile:g}-s means of R_sim [kN] at "
+                  "bow penetration [m]: " + ", ".join(f"{p0:.0f}–{p1:.0f}: {r / 1e3:.0f}" for p0, p1, r in m["profile"]))
     if ow:
         print("# open-water towing force [kN]: " + ", ".join(f"{v:g} m/s: {f / 1e3:.1f}" for v, f in sorted(ow.items())))
     if a.plot and rows:

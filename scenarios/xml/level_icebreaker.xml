@@ -8,9 +8,12 @@
 
   The waterline stem is 54.6 m ahead of the centre of mass, so the bow meets the ice edge (x = 120 m) after
   5.4 m; 78 s at 2 m/s take the bow 150 m = 1.5 L into the ice: the steady window of docs/validation.md is the
-  last 0.5 L (about ten breaking cycles). Catto's angular drag (Sec. 5.3.1, first option) instead of the
-  quadratic "viscous" one: with the viscous torque, small wedges (< 1 m^2 at h = 0.5 m) spinning against the
-  hull made every 0.5 m run diverge within 15 s (docs/validation.md, "Stability").
+  last 0.5 L (about ten breaking cycles). Angular drag: the default quadratic "viscous" model (Sec. 5.3.1,
+  second option; C_a = 0.1), written out so that the validated set-up does not move with a default. This
+  file used Catto's model while the drag was explicit: with the explicit viscous torque, small wedges
+  (< 1 m^2 at h = 0.5 m) spinning against the hull made every 0.5 m run diverge within 17 s; with the
+  linearly implicit drag they run to the end (docs/validation.md, "Stability"). Crushing: the default
+  contact-area model (docs/crushing.md), also written out.
 -->
 <scenario>
   <description>Icebreaker towed at constant speed through level ice (Lindqvist comparison)</description>
@@ -38,9 +41,10 @@
       <youngs_modulus_Pa>5e9</youngs_modulus_Pa>
       <!-- full scale: the paper's model-scale fracture thresholds scaled by 40 -->
       <geometric_scale>40</geometric_scale>
+      <crushing_area_model>contact</crushing_area_model>
     </ice>
     <fluid>
-      <angular_drag_model>catto</angular_drag_model>
+      <angular_drag_model>viscous</angular_drag_model>
       <angular_drag_coefficient>0.1</angular_drag_coefficient>
     </fluid>
     <contact>

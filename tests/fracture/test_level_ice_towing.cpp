@@ -3,7 +3,7 @@
 // The full comparison with Lindqvist is too long for a unit test (scenarios/sweeps/lindqvist.xml); this suite
 // guards what it rests on: the speed is held, the ice load starts when the bow reaches the edge, the sheet
 // breaks at the stem, ice area is conserved by the breaking, and the bow-entry load is of the size of
-// Lindqvist's breaking term. It runs the first 15 m of ice (about 1 s at 1 thread).
+// Lindqvist's breaking term. It runs the first 15 m of ice (under 1 s at 1 thread).
 #include <catch2/catch.hpp>
 
 #include "fracture/level_ice_resistance.hpp"
@@ -108,9 +108,11 @@ TEST_CASE("a towed icebreaker breaks level ice at its stem at constant speed", "
   CHECK(area1 >= area0 - static_cast<double>(events.size()) * 10 * flake_m2);
 
   // The bow-entry load against Lindqvist's breaking term (R_c + R_b)(1 + 1.4 v / sqrt(g h)): the broken ice
-  // has not reached the flat bottom yet. In the nine sweep runs of docs/validation.md this ratio lies in
-  // 0.48 .. 0.62 (0.5 - 0.6 for this case as the sources change); the band [0.3, 1.0] guards the breaking pipeline (patch loads, fracture
-  // thresholds, the Lindqvist function), not the model's accuracy.
+  // has not reached the flat bottom yet. In the nine sweep runs of docs/validation.md (contact-area crushing,
+  // viscous angular drag) this ratio lies in 0.34 .. 0.62, 0.50 .. 0.55 at 0.8 m and 0.50 for this case (it was
+  // 0.48 .. 0.62, 0.5 - 0.6 for this case, with the paper's crushing formula and Catto's drag; the low 1.1 m
+  // values rest on 3 - 4 breaks in the window). The band [0.3, 1.0] is unchanged: it guards the breaking
+  // pipeline (patch loads, fracture thresholds, the Lindqvist function), not the model's accuracy.
   REQUIRE(load_steps > 0);
   const double entry_load_N = load_sum_N / static_cast<double>(load_steps);
   LindqvistHull hull;
