@@ -286,7 +286,10 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   // chunk's buffer. Floes ascend within a chunk and chunks are concatenated in order, so the result is
   // sorted by (a, b) whatever the chunking or the thread count. The buffers keep their capacity.
   parallelForBlocks("icetank::broad_phase::pairs", n, kFloesPerChunk, [&](Index begin, Index end) {
-    std::vector<BodyPair>& buf = chunks[begin / kFloesPerChunk];
+    // Work on a local vector (its storage swapped in and out): the chunks' vector headers sit next to each
+    // other, and appending through them from two threads would share their cache lines.
+    std::vector<BodyPair> buf;
+    buf.swap(chunks[begin / kFloesPerChunk]);
     buf.clear();
     for (Index i = begin; i < end; ++i) {
       if (is_big[i]) continue;
@@ -296,6 +299,7 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
       });
       sortSegment(buf.data() + first, static_cast<std::int64_t>(buf.size() - first));
     }
+    buf.swap(chunks[begin / kFloesPerChunk]);
   });
   chunk_offsets_.resize(static_cast<std::size_t>(n_chunks) + 1);
   std::int64_t total = 0;

@@ -154,7 +154,10 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
   // 1. Count: each fixed block of pairs stages its contacts and separating axes (host-side staging; a
   //    device build would run the SAT twice instead, once to count and once to fill).
   parallelForBlocks("icetank::narrow_phase::sat", n_pairs, kPairsPerBlock, [&](Index begin, Index end) {
-    Block& blk = blocks[begin / kPairsPerBlock];
+    // A local block (storage swapped in and out): neighbouring blocks' vector headers share cache lines,
+    // and appending through them from two threads would bounce those lines between the cores.
+    Block blk;
+    std::swap(blk, blocks[begin / kPairsPerBlock]);
     blk.contacts.clear();
     blk.axes.clear();
     blk.stats = Stats{};
@@ -167,6 +170,7 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
           axis_cache_.begin());
     }
     for (Index i = begin; i < end; ++i) processPair(world, pp[i], blk, cursor);
+    std::swap(blk, blocks[begin / kPairsPerBlock]);
   });
 
   // 2. Scan the block counts (rows, manifolds) and sum the counters in block order.

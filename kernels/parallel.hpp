@@ -92,12 +92,34 @@ void parallelForCoarse(const char* label, Index n, const Body& body) {
   }
 }
 
+namespace detail {
+// Runs body(b) for every block b in [0, n_blocks). A block is already a batch of items, so unlike
+// parallelFor there is no inline cut-off on the block count and the grain is one block: a 50 000-floe
+// kernel in 4096-item blocks is 13 blocks, which parallelFor would have run inline on one thread.
+template <class Body>
+void forEachBlock(const char* label, Index n_blocks, const Body& body) {
+  if constexpr (kKokkosIsParallel) {
+    parallelFor(label, n_blocks, body);
+  } else {
+    (void)label;
+    if (n_blocks == 1) {
+      body(0);
+      return;
+    }
+    tbb::parallel_for(tbb::blocked_range<Index>(0, n_blocks, 1), [&](const tbb::blocked_range<Index>& r) {
+      ViewTrackingOff no_tracking;
+      for (Index b = r.begin(); b != r.end(); ++b) body(b);
+    });
+  }
+}
+}  // namespace detail
+
 // Runs body(begin, end) over fixed blocks of `block` items; block boundaries never depend on threads.
 template <class Body>
 void parallelForBlocks(const char* label, Index n, Index block, const Body& body) {
   if (n <= 0) return;
   const Index n_blocks = (n + block - 1) / block;
-  parallelFor(label, n_blocks, [&](Index b) {
+  detail::forEachBlock(label, n_blocks, [&](Index b) {
     const Index begin = b * block;
     const Index end = begin + block < n ? begin + block : n;
     body(begin, end);
@@ -111,7 +133,7 @@ T parallelReduceOrdered(const char* label, Index n, T init, const Map& map, cons
   if (n <= 0) return init;
   const Index n_blocks = (n + block - 1) / block;
   std::vector<T> partial(static_cast<std::size_t>(n_blocks), init);
-  parallelFor(label, n_blocks, [&](Index b) {
+  detail::forEachBlock(label, n_blocks, [&](Index b) {
     const Index begin = b * block;
     const Index end = begin + block < n ? begin + block : n;
     partial[static_cast<std::size_t>(b)] = map(begin, end);
