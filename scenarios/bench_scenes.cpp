@@ -151,13 +151,24 @@ World makeBenchmarkField(std::int64_t n_floes, double concentration, double floe
     world.floes.append(makeBenchmarkFloes(n_floes, concentration, floe_min_m, floe_max_m, thickness_m, seed,
                                           first, count));
   }
+  addFieldWalls(world);
+  return world;
+}
+
+World makeBenchmarkWorld(const std::vector<FloeSpec>& floes) {
+  World world;
+  world.floes.append(floes);
+  addFieldWalls(world);
+  return world;
+}
+
+void addFieldWalls(World& world) {
   Eigen::Vector2d lo(0, 0), hi(1, 1);
   if (world.floes.size() > 0) {
     lo = floeMin(world);
     hi = floeMax(world);
   }
   addTankWalls(world, lo - Eigen::Vector2d(kVesselBerth_m, 5.0), hi + Eigen::Vector2d(5.0, 5.0), 10.0);
-  return world;
 }
 
 std::size_t addBoxVessel(World& world, double speed_mps, double bow_overlap_m, const Eigen::Vector3d& size_m) {

@@ -30,6 +30,13 @@ World makeBenchmarkField(std::int64_t n_floes, double concentration, double floe
 
 inline constexpr double kVesselBerth_m = 130.0;   // free water between the west wall and the field
 
+// The same world around any floes (for example a field read from a floe file, perf/scaling/scene_step_bench
+// --floe-file): the floes as given, default environment, the four walls of addFieldWalls.
+World makeBenchmarkWorld(const std::vector<FloeSpec>& floes);
+
+// Four static tank walls around the world's floes, with the vessel berth of kVesselBerth_m on the -x side.
+void addFieldWalls(World& world);
+
 // Adds four static box walls (role Wall) enclosing [min, max] in xy, from z = -depth_m to +2 m [m].
 void addTankWalls(World& world, const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m, double depth_m);
 

@@ -3,13 +3,18 @@
 // through the full Simulation at 1 thread and at T threads in the same process. Used by
 // perf/scaling/run_scaling.sh (N = 10^3..10^6) and for the 50 000-floe profile in perf/RESULTS.md.
 //
-//   scene_step_bench [--floes 50000] [--steps 5] [--warmup 1] [--threads 2] [--only-threads T]
+//   scene_step_bench [--floes 50000 | --floe-file FLOES.txt] [--write-floes FLOES.txt] [--steps 5]
+//                    [--warmup 1] [--threads 2] [--only-threads T]
+//
+// --write-floes saves the generated field as a floe file (io/floe_file.hpp, exact to the bit) so that the same
+// field can be run in another engine; --floe-file runs a field from such a file (same walls and vessel).
 //
 // The Simulation is built from the field_100k scenario with its ice field switched off (no generation
 // cost), then its World is replaced by the benchmark scene. Prints per-stage lines, the whole step, the CPU
 // time of the process (wall time on a loaded machine also counts waiting), bytes per floe and peak RSS.
 // Under `valgrind --tool=callgrind --instr-atstart=no` only the measured steps are counted (the profile of
 // perf/RESULTS.md).
+#include "io/floe_file.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/bench_scenes.hpp"
 #include "scenarios/builtin.hpp"
@@ -54,7 +59,18 @@ struct Result {
   std::int64_t floes = 0, contacts = 0;
 };
 
-Result runOnce(std::int64_t floes, std::int64_t warmup, std::int64_t steps) {
+// Where the floes come from: the generated benchmark field of `floes` floes, or a floe file.
+struct FieldSource {
+  std::int64_t floes = 50000;
+  std::string floe_file;   // non-empty: read the floes from this file instead
+};
+
+World makeWorld(const FieldSource& src) {
+  if (src.floe_file.empty()) return makeBenchmarkField(src.floes, 0.75, 5, 20, 1.0, 1);
+  return makeBenchmarkWorld(readFloeFile(src.floe_file, FloeFileDefaults{}));
+}
+
+Result runOnce(const FieldSource& src, std::int64_t warmup, std::int64_t steps) {
   Scenario sc = loadScenario("field_100k");
   sc.scene.ice_field.kind = IceFieldSpec::Kind::None;
   sc.simulation.time_step_s = 0.01;
@@ -65,7 +81,7 @@ Result runOnce(std::int64_t floes, std::int64_t warmup, std::int64_t steps) {
   opt.write_output = false;
   opt.steps = warmup + steps;
   Simulation sim(sc, opt);
-  sim.world() = makeBenchmarkField(floes, 0.75, 5, 20, 1.0, 1);
+  sim.world() = makeWorld(src);
   addBoxVessel(sim.world(), 1.0, 10.0);   // bow 10 m into the field: hull contacts from step 1
   for (std::int64_t k = 0; k < warmup; ++k) sim.step();
   const auto before = sim.stageTimes();
@@ -104,15 +120,19 @@ void print(const Result& r, int threads) {
 int main(int argc, char** argv) {
   std::int64_t floes = 50000, steps = 5, warmup = 1;
   int threads = 2, only = 0;
+  std::string floe_file, write_floes;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--floes") floes = std::atoll(argv[i + 1]);
+    else if (a == "--floe-file") floe_file = argv[i + 1];
+    else if (a == "--write-floes") write_floes = argv[i + 1];
     else if (a == "--steps") steps = std::atoll(argv[i + 1]);
     else if (a == "--warmup") warmup = std::atoll(argv[i + 1]);
     else if (a == "--threads") threads = std::atoi(argv[i + 1]);
     else if (a == "--only-threads") only = std::atoi(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: scene_step_bench [--floes N] [--steps S] [--warmup W] [--threads T] [--only-threads T]\n");
+      std::fprintf(stderr, "usage: scene_step_bench [--floes N | --floe-file FLOES.txt] [--write-floes FLOES.txt] "
+                           "[--steps S] [--warmup W] [--threads T] [--only-threads T]\n");
       return 2;
     }
   }
@@ -120,13 +140,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "scene_step_bench: --floes, --steps and --threads must be positive\n");
     return 2;
   }
+  if (!write_floes.empty()) {
+    // The benchmark field as a floe file (io/floe_file.hpp, 17 digits: reading it back is bit-exact), so
+    // that the same field can be run by --floe-file here or loaded into another engine.
+    writeFloeFile(write_floes, makeBenchmarkFloes(floes, 0.75, 5, 20, 1.0, 1));
+    std::printf("wrote floes=%lld file=%s\n", static_cast<long long>(floes), write_floes.c_str());
+  }
+  FieldSource src;
+  src.floes = floes;
+  src.floe_file = floe_file;
   Runtime runtime(only > 0 ? only : 1);
   if (only > 0) {
-    print(runOnce(floes, warmup, steps), only);
+    print(runOnce(src, warmup, steps), only);
   } else {
-    const Result base = runOnce(floes, warmup, steps);
+    const Result base = runOnce(src, warmup, steps);
     runtime.setThreads(threads);
-    const Result par = runOnce(floes, warmup, steps);
+    const Result par = runOnce(src, warmup, steps);
     print(base, 1);
     print(par, threads);
     std::printf("ratio=speedup_%d_threads floes=%lld value=%.3f parallel_efficiency=%.3f same_hash=%s\n", threads,

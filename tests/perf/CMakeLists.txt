@@ -13,3 +13,6 @@ if(ICETANK_VALGRIND)
 else()
   message(STATUS "valgrind not found: the perf regression gate tests are not registered")
 endif()
+# The benchmark driver runs a field from a floe file and gets the generated field's state hash.
+add_test(NAME perf.bench_floe_file COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_floe_file.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(perf.bench_floe_file PROPERTIES LABELS perf TIMEOUT 300)
