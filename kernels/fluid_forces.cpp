@@ -68,10 +68,10 @@ FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, c
   }
   double ang_factor = 1.0;
   const double w2 = w.squaredNorm();
-  if (s.implicit_dt_s > 0 && w2 > 0 && s.inertia_body_kgm2.minCoeff() > 0) {
+  if (s.implicit_dt_s > 0 && w2 > 0 && s.inv_inertia_body_perkgm2.minCoeff() > 0) {
     // Moment of inertia about the spin axis: w_b^T diag(I) w_b / |w|^2, w_b the spin in the body frame.
     const Eigen::Vector3d w_body = b.R.transpose() * w;
-    const double I_axis = w_body.cwiseProduct(w_body).dot(s.inertia_body_kgm2) / w2;
+    const double I_axis = w_body.cwiseProduct(w_body).dot(s.inv_inertia_body_perkgm2.cwiseInverse()) / w2;
     ang_factor = 1.0 / (1.0 + k_ang * s.implicit_dt_s / I_axis);
   }
   out.drag_torque_Nm = (-k_ang * ang_factor) * w;
@@ -188,7 +188,7 @@ FluidLoad computeFluidLoad(const RigidBody& body, const Environment& env, double
   s.avg_length_m = body.fluid_mesh_avg_length_m > 0 ? body.fluid_mesh_avg_length_m : meshAverageLength(*body.fluid_mesh);
   if (body.inv_mass_perkg > 0 && body.inv_inertia_body_perkgm2.minCoeff() > 0) {
     s.implicit_dt_s = implicit_drag_dt_s;
-    s.inertia_body_kgm2 = body.inv_inertia_body_perkgm2.cwiseInverse();
+    s.inv_inertia_body_perkgm2 = body.inv_inertia_body_perkgm2;
   }
   return computeMeshFluidLoad(*body.fluid_mesh, s, env);
 }
@@ -233,7 +233,7 @@ struct FloeFluidViews {
     s.total_volume_m3 = area(i) * h;
     s.avg_length_m = moments(i, 5);
     s.implicit_dt_s = implicit_drag_dt_s;
-    s.inertia_body_kgm2 = Eigen::Vector3d(1.0 / inv_inertia(i, 0), 1.0 / inv_inertia(i, 1), 1.0 / inv_inertia(i, 2));
+    s.inv_inertia_body_perkgm2 = load3(inv_inertia, i);   // inverted only where a spin needs it
     // The floe's body frame is its outline's centroid and principal axes: Sx = Sy = Ixy = 0.
     detail::OutlineMoments m;
     m.area_m2 = area(i);

@@ -67,7 +67,7 @@ struct FluidBodyState {
   double total_volume_m3 = 0;              // V of the Catto angular drag (whole closed shape)
   double avg_length_m = 0;                 // l_avg = (dx + dy + dz) / 3 of the body-frame bounding box
   double implicit_dt_s = 0;                // > 0: linearly implicit drag over this step (header comment)
-  Eigen::Vector3d inertia_body_kgm2 = Eigen::Vector3d::Zero();   // principal moments; for the implicit drag
+  Eigen::Vector3d inv_inertia_body_perkgm2 = Eigen::Vector3d::Zero();   // principal; for the implicit drag
 };
 
 // How a prism's submerged sums are computed: the closed form where it applies (default), or always the face

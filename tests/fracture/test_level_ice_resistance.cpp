@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "fracture/level_ice_resistance.hpp"
+#include "level_icebreaker_hull.hpp"
 
 #include <cmath>
 
@@ -52,12 +53,7 @@ TEST_CASE("Lindqvist's resistance of the level_icebreaker hull matches a hand ev
   // The hull and ice of docs/validation.md (L = 100, B = 20, T = 7 m, phi = 25 deg, alpha = 30 deg, mu = 0.1,
   // sigma_f = 0.5 MPa, E = 5 GPa) at h = 0.8 m. Oracle: tools/validate_lindqvist.py (Python, double
   // precision, its own --self-test checks it on the case above), which makes the table of docs/validation.md.
-  LindqvistHull h;
-  h.length_m = 100;
-  h.beam_m = 20;
-  h.draft_m = 7;
-  h.stem_angle_rad = 25 * M_PI / 180;
-  h.entrance_half_angle_rad = 30 * M_PI / 180;
+  const LindqvistHull h = test::levelIcebreakerHull();
   LindqvistIce ice;
   ice.thickness_m = 0.8;
   CHECK(lindqvistNormalAngle_rad(h) == Approx(0.7505451866153325).epsilon(1e-13));

@@ -8,6 +8,7 @@
 
 #include "fracture/level_ice_resistance.hpp"
 #include "kernels/geometry/polygon.hpp"
+#include "level_icebreaker_hull.hpp"
 #include "kernels/geometry/triangle_mesh.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
@@ -19,7 +20,6 @@ using namespace icetank;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The ice area: what is left of the sheets plus every floe [m^2].
 double iceArea_m2(const World& w) {
@@ -115,12 +115,7 @@ TEST_CASE("a towed icebreaker breaks level ice at its stem at constant speed", "
   // pipeline (patch loads, fracture thresholds, the Lindqvist function), not the model's accuracy.
   REQUIRE(load_steps > 0);
   const double entry_load_N = load_sum_N / static_cast<double>(load_steps);
-  LindqvistHull hull;
-  hull.length_m = 100;
-  hull.beam_m = 20;
-  hull.draft_m = 7;
-  hull.stem_angle_rad = 25 * kPi / 180;
-  hull.entrance_half_angle_rad = 30 * kPi / 180;
+  const LindqvistHull hull = test::levelIcebreakerHull();
   LindqvistIce ice;
   ice.thickness_m = sc.scene.ice.thickness_m.value;
   const LindqvistResistance lq = lindqvistResistance(hull, ice, v);
