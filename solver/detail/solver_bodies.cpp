@@ -2,8 +2,6 @@
 
 #include "kernels/parallel.hpp"
 
-#include <algorithm>
-
 namespace icetank::solver_detail {
 
 namespace {
