@@ -5,6 +5,7 @@
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
+#include "solver/contact_solver.hpp"
 
 #include <chrono>
 #include <csignal>
@@ -24,6 +25,26 @@ std::string formatDuration(double s) {
   else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
   else std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, (int(s) % 3600) / 60);
   return buf;
+}
+
+// A load is a result only when the solve converged (docs/solver.md): say how many steps stopped at the cap,
+// and warn when it is more than 1 % of them (the result file's /summary says the same).
+void reportSolverConvergence(const Simulation& sim) {
+  const SolverSettings& s = sim.solverSettings();
+  const std::int64_t steps = sim.stepsDone(), capped = sim.solverCappedSteps();
+  if (s.tolerance <= 0) {
+    std::printf("contact solver: fixed %d iterations per step (no error control)\n", s.max_iterations);
+    return;
+  }
+  const double share = steps > 0 ? 100.0 * static_cast<double>(capped) / static_cast<double>(steps) : 0.0;
+  std::printf("contact solver: tolerance %.3g of %.3g m/s; %lld of %lld steps (%.2f %%) hit the cap of %d iterations\n",
+              s.tolerance, s.reference_speed_mps, static_cast<long long>(capped), static_cast<long long>(steps), share,
+              s.max_iterations);
+  if (share > 1.0)
+    std::fprintf(stderr, "icetank run: warning: the contact solver hit its iteration cap in %lld of %lld steps "
+                         "(%.2f %% > 1 %%); the loads of those steps are not converged. Raise "
+                         "<solver_max_iterations> or the time step resolution.\n",
+                 static_cast<long long>(capped), static_cast<long long>(steps), share);
 }
 }  // namespace
 
@@ -118,6 +139,7 @@ int runCommand(const Args& args) {
   std::printf("fracture events: %zu, floes at end: %lld\n", sim.fractureEvents().size(),
               static_cast<long long>(sim.world().floes.size()));
   std::printf("state hash: 0x%016llx\n", static_cast<unsigned long long>(sim.stateHash()));
+  reportSolverConvergence(sim);
   return rc;
 }
 

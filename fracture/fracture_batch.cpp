@@ -52,7 +52,7 @@ Candidate evaluate(const World& world, const CrushingPatch& patch, std::int64_t 
   const bool is_sheet = patch.level_ice >= 0;
   if (is_sheet && patch.level_ice >= static_cast<std::int32_t>(world.level_ice.size())) return c;
   if (!is_sheet && (patch.floe_index < 0 || patch.floe_index >= floes.size())) return c;
-  if (!is_sheet && (floes.flags(patch.floe_index) & kFloeBreakable) == 0) return c;
+  if (!is_sheet && (!patch.may_fracture || (floes.flags(patch.floe_index) & kFloeBreakable) == 0)) return c;
 
   // Ice polygon, plate and parent state.
   Polygon2 outline;

@@ -249,6 +249,8 @@ void ResultWriter::createTimeSeries() {
   for (const IntCounter& c : kIntCounters) series(std::string("/counters/") + c.dataset, "1", true, 1);
   series("/counters/solver_iterations", "1", true, 1);
   series("/counters/solver_residual_mps", "m/s", false, 1);
+  series("/counters/solver_error_estimate", "1", false, 1);
+  series("/counters/solver_converged", "1", true, 1);
   series("/counters/kinetic_energy_J", "J", false, 1);
   for (const char* stage : kStageNames) series(std::string("/timings/") + stage + "_s", "s", false, 1);
   // Fracture events (Sec. 5.5): children as flat ids + offsets (offsets start with a 0 row).
@@ -301,6 +303,8 @@ void ResultWriter::appendPending() {
       putI(std::string("/counters/") + c.dataset, [&](const StepRecord& r) { return r.*(c.member); });
     putI("/counters/solver_iterations", [](const StepRecord& r) { return r.solver_iterations; });
     putD("/counters/solver_residual_mps", [](const StepRecord& r) { return r.solver_residual; });
+    putD("/counters/solver_error_estimate", [](const StepRecord& r) { return r.solver_error; });
+    putI("/counters/solver_converged", [](const StepRecord& r) { return r.solver_converged ? 1 : 0; });
     putD("/counters/kinetic_energy_J", [](const StepRecord& r) { return r.kinetic_energy_J; });
     for (std::size_t s = 0; s < kStageNames.size(); ++s)
       putD(std::string("/timings/") + kStageNames[s] + "_s", [&](const StepRecord& r) { return r.stage_time_s[s]; });
@@ -424,6 +428,12 @@ void ResultWriter::writeSummary(const RunSummary& r) {
   h.setAttribute("/summary", "realtime_ratio", r.wall_time_s > 0 ? r.simulated_time_s / r.wall_time_s : 0.0);
   h.setAttribute("/summary", "final_floes", r.final_floes);
   h.setAttribute("/summary", "total_fractures", r.total_fractures);
+  h.setAttribute("/summary", "solver_capped_steps", r.solver_capped_steps);
+  h.setAttribute("/summary", "solver_capped_fraction",
+                 r.steps > 0 ? static_cast<double>(r.solver_capped_steps) / static_cast<double>(r.steps) : 0.0);
+  h.setAttribute("/summary", "solver_reference_speed_mps", r.solver_reference_speed_mps);
+  h.setAttribute("/summary", "solver_tolerance", r.solver_tolerance);
+  h.setAttribute("/summary", "solver_max_iterations", r.solver_max_iterations);
   h.setAttribute("/summary", "end_time", utcNow());
   flush();
 }

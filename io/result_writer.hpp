@@ -79,6 +79,11 @@ struct RunSummary {
   double wall_time_s = 0;
   std::int64_t final_floes = 0;
   std::int64_t total_fractures = 0;
+  // Error control of the contact solver (docs/solver.md): steps that hit the iteration cap.
+  std::int64_t solver_capped_steps = 0;
+  double solver_reference_speed_mps = 0;
+  double solver_tolerance = 0;
+  std::int64_t solver_max_iterations = 0;
 };
 
 class XdmfWriter;

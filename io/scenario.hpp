@@ -18,8 +18,14 @@ struct SimulationSettings {
   int threads = 0;                  // 0: all hardware threads (the command line overrides)
   double time_step_s = 0.01;
   std::int64_t steps = 1000;        // or duration_s / time_step_s when <duration_s> is given
-  int solver_iterations = 10;       // PGS iterations (paper default 10)
-  double solver_tolerance = 0;      // stop early when the largest impulse change falls below it [N s]; 0: off
+  // Contact solver (docs/solver.md). Error control: iterate until the estimated impulse error relative to the
+  // step's largest impulse is below solver_tolerance; at most solver_max_iterations.
+  // solver_tolerance = 0 runs exactly solver_max_iterations (the paper's fixed count, <solver_iterations>).
+  enum class Solver { Pgs, Apgd } solver = Solver::Pgs;
+  double solver_tolerance = 3e-3;   // dimensionless: estimated impulse error / largest impulse of the step
+  int solver_max_iterations = 2000;
+  double solver_reference_speed_mps = 0;   // 0: derived from the scene (referenceSpeed, scenarios/); residual scale
+  int split_impulse_iterations = 10;       // fixed: position correction produces no load
   std::uint64_t seed = 1;           // seeds every random draw of the run (gamma of crushing, N_wedges, ...)
   enum class Friction { Isotropic, Pyramid } friction = Friction::Isotropic;
   enum class VesselConstraints { Sequential, MassSplitting } vessel_constraints = VesselConstraints::Sequential;

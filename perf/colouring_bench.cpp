@@ -25,8 +25,7 @@ int main(int argc, char** argv) {
   solver_detail::makeNeighbourContacts(w, contacts, {});
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
-  SolverSettings settings;
-  settings.iterations = 0;
+  const SolverSettings settings = SolverSettings::fixedIterations(0);
   solver.solveVelocities(w, contacts, joints, settings, 0.01);   // builds the colouring input
   const ColouringInput in = solver.colouringInput();
   for (bool persistent : {false, true}) {

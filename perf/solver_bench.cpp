@@ -107,8 +107,7 @@ int main(int argc, char** argv) {
       solver_detail::makeNeighbourContacts(w, contacts, {});
       ContactSolver solver;
       std::vector<PrismaticJoint> joints;
-      SolverSettings settings;
-      settings.iterations = n;
+      SolverSettings settings = SolverSettings::fixedIterations(n);
       settings.vessel_constraints = mode;
       const SolverStats s = solver.solveVelocities(w, contacts, joints, settings, 0.01);
       Eigen::Vector3d f, tq;

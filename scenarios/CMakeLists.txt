@@ -19,6 +19,7 @@ add_library(icetank_scenarios STATIC
   ${_embed}
   vessel_control/dp_controller.cpp
   vessel_control/mooring.cpp
+  reference_speed.cpp
   scene_builder.cpp
   simulation.cpp
 )

@@ -10,6 +10,7 @@
 #include "kernels/math/orientation.hpp"
 #include "kernels/parallel.hpp"
 #include "kernels/runtime.hpp"
+#include "scenarios/reference_speed.hpp"
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
 #include "solver/contact_solver.hpp"
@@ -59,7 +60,7 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
   World& w = s.world;
   const SimulationType& type = scenario_.scene.type;
   steps_total_ = options_.steps >= 0 ? options_.steps : scenario_.simulation.steps;
-  s.solver_settings = solverSettingsFrom(scenario_.simulation);
+  s.solver_settings = solverSettingsFrom(scenario_.simulation, referenceSpeed(scenario_));
   s.fracture_settings = fractureSettingsFrom(scenario_.scene.ice);
   s.current0_mps = w.env.current_mps;
 
@@ -106,6 +107,10 @@ void Simulation::finish() {
     for (double t : stage_total_s_) sum.wall_time_s += t;
     sum.final_floes = s.world.floes.size();
     sum.total_fractures = s.fractures_total;
+    sum.solver_capped_steps = solver_capped_steps_;
+    sum.solver_reference_speed_mps = s.solver_settings.reference_speed_mps;
+    sum.solver_tolerance = s.solver_settings.tolerance;
+    sum.solver_max_iterations = s.solver_settings.max_iterations;
     if (s.world.step < steps_total_) sum.status = "aborted at step " + std::to_string(s.world.step);
     s.writer->writeSummary(sum);
     s.writer->close();
@@ -116,6 +121,7 @@ void Simulation::setController(std::shared_ptr<VesselController> controller) { c
 const World& Simulation::world() const { return stages_->world; }
 World& Simulation::world() { return stages_->world; }
 std::int64_t Simulation::stepsDone() const { return stages_->world.step; }
+const SolverSettings& Simulation::solverSettings() const { return stages_->solver_settings; }
 
 void Simulation::applyExternalLoads(double dt) {
   Stages& s = *stages_;
@@ -228,6 +234,9 @@ void Simulation::step() {
   record_.patches = static_cast<std::int64_t>(s.patches.patches.size());
   record_.solver_iterations = stats.iterations;
   record_.solver_residual = stats.residual_mps;
+  record_.solver_error = stats.error_estimate;
+  record_.solver_converged = stats.converged;
+  if (!stats.converged) ++solver_capped_steps_;
   recordVesselChannels();
 
   // 6. Fracture as one deferred batch (Sec. 5.5).
@@ -322,7 +331,7 @@ void Simulation::checkDivergence() {
   if (!msg.empty()) {
     std::ostringstream full;
     full << "simulation diverged at step " << w.step << " (t = " << w.time_s << " s): " << msg
-         << ". Try a smaller <time_step_s>, more <solver_iterations>, or check the vessel's mass and meshes.";
+         << ". Try a smaller <time_step_s>, a larger <solver_max_iterations>, or check the vessel's mass and meshes.";
     throw SimulationDiverged(full.str());
   }
 }

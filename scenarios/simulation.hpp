@@ -26,6 +26,8 @@
 
 namespace icetank {
 
+struct SolverSettings;
+
 // Thrown when the state blows up (NaN, energy runaway). The output written so far stays readable.
 class SimulationDiverged : public std::runtime_error {
  public:
@@ -71,6 +73,9 @@ class Simulation {
   const std::array<double, 8>& stageTimes() const { return stage_total_s_; }
   // FNV-1a hash of the floe and vessel state bits: equal runs give equal hashes.
   std::uint64_t stateHash() const;
+  // Steps whose contact solve stopped at <solver_max_iterations> before meeting <solver_tolerance>.
+  std::int64_t solverCappedSteps() const { return solver_capped_steps_; }
+  const SolverSettings& solverSettings() const;
 
  private:
   struct Stages;   // the per-stage objects (broad phase, narrow phase, solver, ...)
@@ -87,6 +92,7 @@ class Simulation {
   StepRecord record_;
   std::vector<FractureEvent> events_;
   std::int64_t steps_total_ = 0;
+  std::int64_t solver_capped_steps_ = 0;
   std::array<double, 8> stage_total_s_{};
   double speed_limit_mps_ = 50;
   bool finished_ = false;

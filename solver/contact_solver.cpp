@@ -1,6 +1,7 @@
 #include "solver/contact_solver.hpp"
 
 #include "kernels/parallel.hpp"
+#include "solver/detail/convergence_monitor.hpp"
 #include "solver/detail/manifold_kernels.hpp"
 
 #include <algorithm>
@@ -10,10 +11,13 @@ namespace icetank {
 
 using namespace solver_detail;
 
-SolverSettings solverSettingsFrom(const SimulationSettings& simulation) {
+SolverSettings solverSettingsFrom(const SimulationSettings& simulation, double reference_speed_mps) {
   SolverSettings s;
-  s.iterations = simulation.solver_iterations;
-  s.tolerance_Ns = simulation.solver_tolerance;
+  s.method = simulation.solver;
+  s.tolerance = simulation.solver_tolerance;
+  s.max_iterations = simulation.solver_max_iterations;
+  s.reference_speed_mps = reference_speed_mps;
+  s.split_iterations = simulation.split_impulse_iterations;
   s.friction = simulation.friction;
   s.vessel_constraints = simulation.vessel_constraints;
   s.split_impulse_beta0 = simulation.split_impulse_beta0;
@@ -44,8 +48,9 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   vessel_index_ = world.vessel >= 0 ? bodies_.indexOf(rigidHandle(static_cast<std::size_t>(world.vessel))) : -1;
   // Only a dynamic vessel needs either treatment: a kinematic one takes no impulses and so does not count.
   const bool vessel_dynamic = vessel_index_ >= 0 && bodies_.dynamic(vessel_index_);
-  const bool split =
-      settings.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting && vessel_dynamic;
+  // APGD treats every row alike (no colours), so it never needs the vessel's copies.
+  const bool split = settings.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting &&
+                     settings.method == SimulationSettings::Solver::Pgs && vessel_dynamic;
 
   // Colouring input, and the vessel copies of mass splitting (one per vessel manifold, then one per joint).
   ColouringInput& in = colouring_input_;
@@ -97,6 +102,7 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
     rows_.body_a(m) = a;
     rows_.body_b(m) = b;
     rows_.change_Ns(m) = 0;
+    rows_.scale_Ns(m) = 0;
   }
   RowSettings rs;
   rs.dt_s = dt_s;
@@ -140,7 +146,7 @@ SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contact
   std::vector<Vector5> joint_impulse(joints.size());
 
   // Warm start: contacts (their impulses are in `contacts`) and joints.
-  const WarmStartKernel warm{views, settings.warm_start_factor};
+  const WarmStartKernel warm{views, settings.warm_start_factor, pyramid};
   sweep(warm);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     joint_impulse[j] = settings.warm_start_factor * joints[j].impulse;
@@ -148,29 +154,10 @@ SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contact
   }
   if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
 
-  const VelocityKernel iterate{views, pyramid};
-  const auto change = rows_.change_Ns;
-  for (int it = 0; it < settings.iterations; ++it) {
-    sweep(iterate);
-    double joint_change = 0;
-    for (std::size_t j = 0; j < joints.size(); ++j)
-      joint_change = maxOf(joint_change,
-                           solveJointRows(joint_rows_[j], bodies_, bodies_.v_mps, bodies_.w_radps, joint_impulse[j]));
-    if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
-    stats.iterations = it + 1;
-    if (settings.tolerance_Ns > 0 || it + 1 == settings.iterations) {
-      // Largest impulse change of this iteration; max is exact in any order, the blocks keep it ordered anyway.
-      stats.last_change_Ns = maxOf(joint_change, parallelReduceOrdered<double>(
-          "icetank::solver::change", rows_.manifolds, 0.0,
-          [=](Index b, Index e) {
-            double r = 0;
-            for (Index m = b; m < e; ++m) r = maxOf(r, change(m));
-            return r;
-          },
-          maxOf));
-      if (settings.tolerance_Ns > 0 && stats.last_change_Ns < settings.tolerance_Ns) break;
-    }
-  }
+  if (settings.method == SimulationSettings::Solver::Apgd)
+    iterateApgd(contacts, settings, joint_impulse, stats);
+  else
+    iteratePgs(views, settings, joint_impulse, stats);
 
   if (settings.compute_residual) {
     const ResidualKernel residual{views, pyramid};
@@ -208,6 +195,47 @@ SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contact
     joint.joint_point_m = b.position_m + jr.rb_m;
   }
   return stats;
+}
+
+void ContactSolver::iteratePgs(const SweepViews& views, const SolverSettings& settings,
+                               std::vector<Vector5>& joint_impulse, SolverStats& stats) {
+  const bool pyramid = settings.friction == SimulationSettings::Friction::Pyramid;
+  const bool has_copies = bodies_.copies > 0;
+  const bool controlled = settings.tolerance > 0;
+  const VelocityKernel iterate{views, pyramid};
+  const auto change = rows_.change_Ns, scale = rows_.scale_Ns;
+  ConvergenceMonitor monitor;
+  stats.converged = !controlled;
+  for (int it = 0; it < settings.max_iterations; ++it) {
+    sweep(iterate);
+    double joint_change = 0, joint_scale = 0;
+    for (std::size_t j = 0; j < joint_rows_.size(); ++j) {
+      joint_change = maxOf(joint_change, solveJointRows(joint_rows_[j], bodies_, bodies_.v_mps, bodies_.w_radps,
+                                                        joint_impulse[j]));
+      joint_scale = maxOf(joint_scale, jointImpulseSize(joint_rows_[j], joint_impulse[j]));
+    }
+    if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
+    stats.iterations = it + 1;
+    if (controlled || it + 1 == settings.max_iterations) {
+      // Largest impulse change and impulse of this iteration (max is exact in any order; blocks keep it ordered).
+      using Pair = Eigen::Vector2d;
+      const Pair r = parallelReduceOrdered<Pair>(
+          "icetank::solver::change", rows_.manifolds, Pair(0, 0),
+          [=](Index b, Index e) {
+            Pair p(0, 0);
+            for (Index m = b; m < e; ++m) p = Pair(maxOf(p.x(), change(m)), maxOf(p.y(), scale(m)));
+            return p;
+          },
+          [](const Pair& p, const Pair& q) { return Pair(maxOf(p.x(), q.x()), maxOf(p.y(), q.y())); });
+      stats.last_change_Ns = maxOf(joint_change, r.x());
+      const bool done = monitor.converged(stats.last_change_Ns, maxOf(joint_scale, r.y()), settings.tolerance);
+      stats.error_estimate = monitor.relativeError();
+      if (controlled && done) {
+        stats.converged = true;
+        break;
+      }
+    }
+  }
 }
 
 void vesselContactLoad(const World& world, const ContactBuffers& contacts, double dt_s, Eigen::Vector3d& force_N,

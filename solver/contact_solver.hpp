@@ -23,6 +23,7 @@
 #include "collision/contacts.hpp"
 #include "io/scenario.hpp"
 #include "kernels/parallel.hpp"
+#include "solver/apgd_workspace.hpp"
 #include "solver/detail/contact_rows.hpp"
 #include "solver/detail/joint_rows.hpp"
 #include "solver/detail/solver_bodies.hpp"
@@ -36,28 +37,47 @@
 
 namespace icetank {
 
+namespace solver_detail {
+struct SweepViews;
+}
+
 struct SolverSettings {
-  int iterations = 10;                 // PGS iterations (paper: 10)
-  double tolerance_Ns = 0;             // stop when an iteration changes no impulse by more [N s]; 0: off
+  SimulationSettings::Solver method = SimulationSettings::Solver::Pgs;
+  // Error control (docs/solver.md, "Iteration and residual"): iterate until the estimated impulse error,
+  // relative to the step's largest impulse, is at most `tolerance` (solver/detail/convergence_monitor.hpp),
+  // but at most max_iterations times; tolerance 0 runs exactly max_iterations (the paper's fixed count).
+  double tolerance = 3e-3;             // dimensionless (the <simulation> default, docs/solver.md)
+  int max_iterations = 2000;
+  double reference_speed_mps = 1.0;    // the scene's speed scale: residuals are reported relative to it
   double warm_start_factor = 1.0;      // scale of the previous step's impulses (0: cold start)
   SimulationSettings::Friction friction = SimulationSettings::Friction::Isotropic;
   SimulationSettings::VesselConstraints vessel_constraints = SimulationSettings::VesselConstraints::Sequential;
   double split_impulse_beta0 = 0.8;    // beta_0 of Sec. 5.6
-  int split_iterations = -1;           // split-impulse iterations; -1: `iterations`
+  int split_iterations = 10;           // split-impulse iterations (fixed: the correction carries no load)
   double restitution_threshold_mps = 0.05;   // slower approaches do not bounce
   double stick_speed_mps = 1e-3;       // tangential speed at the start of the step below which mu_s applies
   bool persistent_colours = false;     // try each pair's colour of the previous step first (costs a lookup)
   bool compute_residual = true;        // evaluate SolverStats::residual_mps (one extra pass)
+
+  // Fixed iteration count without error control (tests and benchmarks of the paper's set-up).
+  static SolverSettings fixedIterations(int n) {
+    SolverSettings s;
+    s.max_iterations = n;
+    s.tolerance = 0;
+    return s;
+  }
 };
 
-// Solver settings of a scenario's <simulation> section.
-SolverSettings solverSettingsFrom(const SimulationSettings& simulation);
+// Solver settings of a scenario's <simulation> section; reference_speed_mps as derived for the scene.
+SolverSettings solverSettingsFrom(const SimulationSettings& simulation, double reference_speed_mps);
 
 struct SolverStats {
-  int iterations = 0;                  // iterations done (fewer than asked when the tolerance stopped it)
+  int iterations = 0;                  // iterations done (fewer than the cap when the tolerance stopped it)
+  bool converged = true;               // the tolerance was met (always true without error control)
+  double error_estimate = 0;           // estimated impulse error / largest impulse after the last iteration
+  double last_change_Ns = 0;           // largest impulse change of the last iteration [N s]
   double residual_mps = 0;             // largest complementarity violation after the solve [m/s]
   double vessel_residual_mps = 0;      // the same over the vessel's contacts only [m/s]
-  double last_change_Ns = 0;           // largest impulse change of the last iteration [N s]
   int colours = 0;                     // colours in use
   std::int64_t manifolds = 0;          // manifolds with at least one dynamic body
   std::int64_t sequential_manifolds = 0;   // vessel and overflow manifolds solved in order
@@ -95,10 +115,18 @@ class ContactSolver {
                const SolverSettings& settings, double dt_s);
   template <class Kernel>
   void sweep(const Kernel& kernel) const;
+  // The iterations after the warm start: graph-coloured projected Gauss-Seidel, or accelerated projected
+  // gradient descent over all rows at once (solver/apgd.cpp). Both leave the impulses in `contacts` and
+  // joint_impulse and the velocities in bodies_.
+  void iteratePgs(const solver_detail::SweepViews& views, const SolverSettings& settings,
+                  std::vector<solver_detail::Vector5>& joint_impulse, SolverStats& stats);
+  void iterateApgd(ContactBuffers& contacts, const SolverSettings& settings,
+                   std::vector<solver_detail::Vector5>& joint_impulse, SolverStats& stats);
 
   solver_detail::SolverBodies bodies_;
   solver_detail::ContactRows rows_;
   std::vector<solver_detail::JointRows> joint_rows_;
+  ApgdWorkspace apgd_;
   Vec3Buffer pseudo_v_{"solver.pseudo_v_mps", 0};
   Vec3Buffer pseudo_w_{"solver.pseudo_w_radps", 0};
   GraphColouring graph_;

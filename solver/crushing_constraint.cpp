@@ -176,6 +176,7 @@ struct CrushingConstraint::Group {
   BodyHandle ice = 0;
   std::int64_t floe = -1;
   std::int32_t level_ice = -1;
+  bool limit_only = false;   // a floe below the breakable size: crushing limit, but push-out and no fracture
   std::size_t pair_begin = 0, pair_end = 0;
   double sigma_c_Pa = 0;
   double thickness_m = 0;
@@ -206,7 +207,12 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
   if (world.vessel < 0) return;
   const BodyHandle vessel = rigidHandle(static_cast<std::size_t>(world.vessel));
 
-  // 1. The vessel's contacts with breakable ice, grouped by ice body (sorted: deterministic order).
+  // 1. The vessel's contacts with ice, grouped by ice body (sorted: deterministic order). Every floe gets
+  // its crushing limit: ice transmits at most sigma_c over the contact area, whatever its size. A floe below
+  // the L_breakable size (crushesAgainstHull false) is "limit only": it keeps the split-impulse push-out and
+  // no fracture reads its patches (fracture/fracture_batch.cpp skips floes not flagged breakable). Without
+  // its limit a piece trapped between the towed hull and the static level sheet has no finite impulse that
+  // satisfies both contacts: the contact problem is infeasible and no solver converges (docs/crushing.md).
   pairs_.clear();
   for (std::int64_t c = 0; c < contacts.size(); ++c) {
     if (contacts.pair_kind(c) != static_cast<std::uint8_t>(ContactPair::IceStructure)) continue;
@@ -216,7 +222,6 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
     if (!isRigid(other)) {
       const std::int64_t i = other;
       if (i >= world.floes.size()) continue;
-      if (!crushesAgainstHull(world.floes.flags(i), world.floes.area_m2(i), world.floes.thickness_m(i), ice)) continue;
     } else {
       bool is_sheet = false;
       for (const LevelIce& l : world.level_ice) is_sheet |= l.body == handleIndex(other);
@@ -236,11 +241,14 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
     G.pair_end = k;
     G.floe = -1;
     G.level_ice = -1;
+    G.limit_only = false;
     if (isRigid(G.ice)) {
       for (std::size_t l = 0; l < world.level_ice.size(); ++l)
         if (world.level_ice[l].body == handleIndex(G.ice)) G.level_ice = static_cast<std::int32_t>(l);
     } else {
       G.floe = static_cast<std::int64_t>(G.ice);
+      G.limit_only = !crushesAgainstHull(world.floes.flags(G.floe), world.floes.area_m2(G.floe),
+                                         world.floes.thickness_m(G.floe), ice);
     }
   }
 
@@ -279,7 +287,7 @@ void CrushingConstraint::apply(const World& world, ContactBuffers& contacts, Cru
         limit(c) = kUnlimitedImpulse;   // touching, but no valid patch (Sec. 5.2.1 validity rules)
         patch_id(c) = -1;
       }
-      correction(c) = 0;   // breakable ice against the vessel: no split-impulse push-out (Sec. 5.6)
+      if (!G.limit_only) correction(c) = 0;   // breakable ice against the vessel: no push-out (Sec. 5.6)
     }
   });
 }
@@ -440,6 +448,7 @@ void CrushingConstraint::computeGroup(const World& world, const ContactBuffers& 
         patch.ice = G.ice;
         patch.floe_index = G.floe;
         patch.level_ice = G.level_ice;
+        patch.may_fracture = !G.limit_only;
         patch.area_m2 = area;
         patch.normal = normal;
         patch.load_point_m = G.plane.toWorld(c2);

@@ -1,5 +1,5 @@
 #pragma once
-// Crushing patches (Metrikin Sec. 5.2): for each breakable floe touching the vessel, the polygons where the
+// Crushing patches (Metrikin Sec. 5.2): for each floe touching the vessel, the polygons where the
 // hull's waterline section at the floe's top plane overlaps the floe. The crushing constraint fills them and
 // sets the impulse limits of the contacts associated with them; fracture reads them after the solve (the patch
 // force f_ice is the sum of the associated contact impulses / dt).
@@ -16,6 +16,7 @@ struct CrushingPatch {
   BodyHandle ice = 0;                    // floe handle, or rigid handle of a level-ice body
   std::int64_t floe_index = -1;          // current floe index, -1 for level ice
   std::int32_t level_ice = -1;           // index into World::level_ice, -1 for floes
+  bool may_fracture = true;              // false: a floe below the breakable size, crushing limit only
   std::vector<Eigen::Vector2d> polygon_m;   // overlap polygon, world xy, CCW
   double area_m2 = 0;                    // A_polygon: plan-view overlap on the ice's top-face plane
   double width_m = 0;                    // w: extent along the waterline (in-plane tangent of the normal)

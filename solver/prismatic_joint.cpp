@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -93,6 +94,9 @@ JointRows prepareJointRows(const World& world, const PrismaticJoint& joint, cons
   lockedDirections(axis, r.d1, r.d2);
   const Eigen::Vector3d pb = rb.position_m + rb.orientation * joint.local_anchor_b_m;
   r.rb_m = pb - rb.position_m;
+  // Before the first box update (a bare world in a test) the box is empty: count the angle as 1 m of hull.
+  const double half_diagonal_m = 0.5 * (rb.aabb_max_m - rb.aabb_min_m).norm();
+  r.reach_m = half_diagonal_m > 0 ? half_diagonal_m : 1.0;
   // a's point that coincides with b's joint point: the rows then state that b's joint point does not move
   // across the axis relative to a.
   const Eigen::Vector3d r_a = pb - ra.position_m;
@@ -140,18 +144,27 @@ Vector5 jointVelocity(const JointRows& r, const Vec3Buffer& v, const Vec3Buffer&
   ub << load3(v, r.b), load3(w, r.b);
   return r.ja * ua + r.jb * ub;
 }
+// |J u| with the angular rows as speeds at the hull's reach [m/s].
+double jointSpeedError(const JointRows& r, const Vector5& ju) {
+  return std::max(ju.head<2>().cwiseAbs().maxCoeff(), r.reach_m * ju.tail<3>().cwiseAbs().maxCoeff());
+}
 }  // namespace
 
 double solveJointRows(JointRows& r, const SolverBodies& bodies, const Vec3Buffer& v, const Vec3Buffer& w,
                       Vector5& accumulated) {
-  const Vector5 dp = -(r.k_inv * jointVelocity(r, v, w));
+  const Vector5 ju = jointVelocity(r, v, w);
+  const Vector5 dp = -(r.k_inv * ju);
   accumulated += dp;
   applyJointImpulse(r, bodies, v, w, dp);
-  return dp.cwiseAbs().maxCoeff();
+  return jointImpulseSize(r, dp);
+}
+
+double jointImpulseSize(const JointRows& r, const Vector5& impulse) {
+  return std::max(impulse.head<2>().cwiseAbs().maxCoeff(), impulse.tail<3>().cwiseAbs().maxCoeff() / r.reach_m);
 }
 
 double jointResidual(const JointRows& r, const Vec3Buffer& v, const Vec3Buffer& w) {
-  return jointVelocity(r, v, w).cwiseAbs().maxCoeff();
+  return jointSpeedError(r, jointVelocity(r, v, w));
 }
 
 }  // namespace solver_detail

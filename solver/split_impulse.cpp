@@ -93,7 +93,7 @@ void ContactSolver::correctPositions(World& world, const ContactBuffers& contact
 
   const SweepViews views(rows_, contacts, bodies_, pv, pw);
   const SplitImpulseKernel kernel{views, target, pseudo};
-  const int iterations = settings.split_iterations >= 0 ? settings.split_iterations : settings.iterations;
+  const int iterations = settings.split_iterations;
   std::vector<Vector5> joint_pseudo(joint_rows_.size(), Vector5::Zero());
   for (int it = 0; it < iterations; ++it) {
     sweep(kernel);

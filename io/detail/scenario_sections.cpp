@@ -78,8 +78,19 @@ void readSimulationSection(XmlElement& e, SimulationSettings& s) {
     if (has_steps) e.failAt("duration_s", "is given together with <steps>; expected one of them");
     s.steps = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(duration_s / s.time_step_s)));
   }
-  e.integer("solver_iterations", s.solver_iterations, closed(1, 100000));
-  e.number("solver_tolerance_Ns", s.solver_tolerance, nonNegative());
+  using S = SimulationSettings::Solver;
+  e.word("solver", s.solver, {{"pgs", S::Pgs}, {"apgd", S::Apgd}});
+  const bool has_tolerance = e.number("solver_tolerance", s.solver_tolerance, closed(0, 1));
+  e.integer("solver_max_iterations", s.solver_max_iterations, closed(1, 100000));
+  int fixed_iterations = 0;
+  if (e.integer("solver_iterations", fixed_iterations, closed(1, 100000))) {
+    // The paper's fixed count: error control off.
+    if (has_tolerance) e.failAt("solver_iterations", "is given together with <solver_tolerance>; expected one of them");
+    s.solver_max_iterations = fixed_iterations;
+    s.solver_tolerance = 0;
+  }
+  e.number("solver_reference_speed_mps", s.solver_reference_speed_mps, closed(0, 1e3));
+  e.integer("split_impulse_iterations", s.split_impulse_iterations, closed(0, 100000));
   e.unsignedInteger("seed", s.seed);
   using F = SimulationSettings::Friction;
   e.word("friction", s.friction, {{"isotropic", F::Isotropic}, {"pyramid", F::Pyramid}});

@@ -120,8 +120,7 @@ void colouring() {
   solver_detail::makeNeighbourContacts(w, contacts, {});
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
-  SolverSettings settings;
-  settings.iterations = 0;
+  const SolverSettings settings = SolverSettings::fixedIterations(0);
   solver.solveVelocities(w, contacts, joints, settings, 0.01);
   const ColouringInput in = solver.colouringInput();
   GraphColouring g;
@@ -291,7 +290,7 @@ void wholeStep() {
   Scenario sc = loadScenario("field_100k");
   sc.scene.ice_field.kind = IceFieldSpec::Kind::None;
   sc.simulation.time_step_s = 0.01;
-  sc.simulation.solver_iterations = 10;
+  sc.simulation.solver_reference_speed_mps = 1.0;   // the box vessel's speed; error control at its defaults
   SimulationOptions opt;
   opt.write_output = false;
   opt.steps = 4;

@@ -70,11 +70,18 @@ World makeWorld(const FieldSource& src) {
   return makeBenchmarkWorld(readFloeFile(src.floe_file, FloeFileDefaults{}));
 }
 
+// 0: the scenario defaults (error-controlled solver); N > 0: N fixed iterations (the set-up before it).
+int g_fixed_iterations = 0;
+
 Result runOnce(const FieldSource& src, std::int64_t warmup, std::int64_t steps) {
   Scenario sc = loadScenario("field_100k");
   sc.scene.ice_field.kind = IceFieldSpec::Kind::None;
   sc.simulation.time_step_s = 0.01;
-  sc.simulation.solver_iterations = 10;
+  sc.simulation.solver_reference_speed_mps = 1.0;   // the vessel's speed (added below, not in the scenario)
+  if (g_fixed_iterations > 0) {
+    sc.simulation.solver_max_iterations = g_fixed_iterations;
+    sc.simulation.solver_tolerance = 0;
+  }
   sc.scene.tank.length_m = 1e7;   // the benchmark field brings its own walls
   sc.scene.tank.width_m = 1e7;
   SimulationOptions opt;
@@ -130,9 +137,11 @@ int main(int argc, char** argv) {
     else if (a == "--warmup") warmup = std::atoll(argv[i + 1]);
     else if (a == "--threads") threads = std::atoi(argv[i + 1]);
     else if (a == "--only-threads") only = std::atoi(argv[i + 1]);
+    else if (a == "--fixed-iterations") g_fixed_iterations = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: scene_step_bench [--floes N | --floe-file FLOES.txt] [--write-floes FLOES.txt] "
-                           "[--steps S] [--warmup W] [--threads T] [--only-threads T]\n");
+                           "[--steps S] [--warmup W] [--threads T] [--only-threads T] "
+                           "[--fixed-iterations N]\n");
       return 2;
     }
   }

@@ -14,7 +14,6 @@
   <simulation>
     <time_step_s>0.01</time_step_s>
     <duration_s>30</duration_s>
-    <solver_iterations>10</solver_iterations>
     <seed>2014</seed>
   </simulation>
   <scene>

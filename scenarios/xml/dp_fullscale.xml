@@ -10,7 +10,6 @@
   <simulation>
     <time_step_s>0.05</time_step_s>
     <duration_s>120</duration_s>
-    <solver_iterations>10</solver_iterations>
     <seed>11</seed>
   </simulation>
   <scene>

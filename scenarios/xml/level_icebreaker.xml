@@ -20,7 +20,6 @@
   <simulation>
     <time_step_s>0.02</time_step_s>
     <duration_s>78</duration_s>
-    <solver_iterations>20</solver_iterations>
     <seed>19</seed>
   </simulation>
   <scene>

@@ -42,6 +42,7 @@ void buildManifolds(const ContactBuffers& contacts, ContactRows& rows) {
   growTo(rows.body_a, m);
   growTo(rows.body_b, m);
   growTo(rows.change_Ns, m);
+  growTo(rows.scale_Ns, m);
   growTo(rows.ra_m, n);
   growTo(rows.rb_m, n);
   growTo(rows.normal_mass_kg, n);

@@ -23,6 +23,7 @@ struct ContactRows {
   Buffer<std::int64_t> body_a{"solver.manifold.body_a", 0};             // solver body index (copies remapped)
   Buffer<std::int64_t> body_b{"solver.manifold.body_b", 0};
   Buffer<double> change_Ns{"solver.manifold.change_Ns", 0};             // largest |dp| of the last sweep
+  Buffer<double> scale_Ns{"solver.manifold.scale_Ns", 0};               // largest p_n after the last sweep
   // Per contact.
   Vec3Buffer ra_m{"solver.row.ra_m", 0};       // midpoint of the witness points - centre of mass a
   Vec3Buffer rb_m{"solver.row.rb_m", 0};

@@ -17,6 +17,7 @@ struct JointRows {
   Eigen::Matrix<double, 5, 5> k_inv; // (J M^-1 J^T)^-1
   Eigen::Vector3d rb_m = Eigen::Vector3d::Zero();   // joint point - b's centre of mass
   Eigen::Vector3d d1 = Eigen::Vector3d::UnitX(), d2 = Eigen::Vector3d::UnitY();   // locked directions
+  double reach_m = 1;                // b's half bounding-box diagonal: angular rows as speeds/forces at the hull's end
 };
 
 // Builds the rows of `joint` at the current pose (solver indices a, b given by the caller).
@@ -25,10 +26,13 @@ JointRows prepareJointRows(const World& world, const PrismaticJoint& joint, cons
 // Applies `impulse` to the bodies' velocities v, w.
 void applyJointImpulse(const JointRows& rows, const SolverBodies& bodies, const Vec3Buffer& v,
                        const Vec3Buffer& w, const Vector5& impulse);
-// One block solve of J u = 0 on velocities v, w; returns the largest impulse change.
+// One block solve of J u = 0 on velocities v, w; returns the impulse change it made [N s] (jointImpulseSize).
 double solveJointRows(JointRows& rows, const SolverBodies& bodies, const Vec3Buffer& v, const Vec3Buffer& w,
                       Vector5& accumulated);
-// |J u|_max at the current velocities [m/s or rad/s].
+// Size of a joint impulse in N s: the largest linear row, or angular row / reach_m (the force pair at the
+// hull's far end that makes that moment), so that the joint's rows count like contact impulses.
+double jointImpulseSize(const JointRows& rows, const Vector5& impulse);
+// |J u|_max at the current velocities [m/s], angular rows times reach_m.
 double jointResidual(const JointRows& rows, const Vec3Buffer& v, const Vec3Buffer& w);
 
 }  // namespace icetank::solver_detail

@@ -14,7 +14,8 @@ namespace icetank::solver_detail {
 // Views one sweep over manifolds needs (copied by value into the kernels).
 struct SweepViews {
   Buffer<std::int64_t> off, ba, bb;
-  Buffer<double> change;
+  Buffer<double> change;          // per manifold: largest impulse change of the last sweep [N s]
+  Buffer<double> scale;           // per manifold: largest normal impulse after the last sweep [N s]
   Vec3Buffer ra, rb, n, t1, t2;
   Buffer<double> nmass;
   Buffer<double> tmass;
@@ -28,7 +29,8 @@ struct SweepViews {
 
   SweepViews(const ContactRows& r, const ContactBuffers& c, const SolverBodies& b, const Vec3Buffer& vel,
              const Vec3Buffer& ang)
-      : off(r.manifold_offset), ba(r.body_a), bb(r.body_b), change(r.change_Ns), ra(r.ra_m), rb(r.rb_m),
+      : off(r.manifold_offset), ba(r.body_a), bb(r.body_b), change(r.change_Ns), scale(r.scale_Ns),
+        ra(r.ra_m), rb(r.rb_m),
         n(c.normal), t1(c.tangent1), t2(c.tangent2), nmass(r.normal_mass_kg), tmass(r.tangent_mass_kg),
         amass(r.axis_mass_kg), mu(r.mu), target(r.target_vn_mps),
         limit(c.impulse_limit_Ns), pn(c.impulse_normal_Ns), pt1(c.impulse_tangent1_Ns),
@@ -45,21 +47,31 @@ struct SweepViews {
 };
 
 // Warm start (Sec. 5.4, "the so-called warm-starting"): scale the previous impulses, bring them back into the
-// admissible set (0 <= p_n <= limit, tangential inside this step's friction cone) and apply them.
+// admissible set of the solve (0 <= p_n <= limit, tangential inside this step's friction disc, or box for the
+// pyramid) and apply them.
 struct WarmStartKernel {
   SweepViews s;
   double factor;
+  bool pyramid;
   void operator()(std::int64_t m) const {
     const std::int64_t a = s.ba(m), b = s.bb(m);
     for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
       double p = std::min(std::max(factor * s.pn(i), 0.0), s.limit(i));
       if (!(p == p)) p = 0;   // NaN from 0 * inf never reaches the solve
       double q1 = factor * s.pt1(i), q2 = factor * s.pt2(i);
-      const double lim = s.mu(i) * p, mag = std::sqrt(q1 * q1 + q2 * q2);
-      if (mag > lim) {
-        const double f = mag > 0 ? lim / mag : 0.0;
-        q1 *= f;
-        q2 *= f;
+      const double lim = s.mu(i) * p;
+      if (pyramid) {
+        // The same admissible set as the solve: each tangent on its own (a disc here would shrink a
+        // diagonal impulse by up to sqrt(2) and cost the iterations to rebuild it).
+        q1 = std::min(std::max(q1, -lim), lim);
+        q2 = std::min(std::max(q2, -lim), lim);
+      } else {
+        const double mag = std::sqrt(q1 * q1 + q2 * q2);
+        if (mag > lim) {
+          const double f = mag > 0 ? lim / mag : 0.0;
+          q1 *= f;
+          q2 *= f;
+        }
       }
       s.pn(i) = p;
       s.pt1(i) = q1;
@@ -77,7 +89,7 @@ struct VelocityKernel {
   bool pyramid;
   void operator()(std::int64_t m) const {
     const std::int64_t a = s.ba(m), b = s.bb(m);
-    double change = 0;
+    double change = 0, scale = 0;
     for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
       const Eigen::Vector3d n = load3(s.n, i);
       const double vn = n.dot(s.vrel(a, b, i));
@@ -85,6 +97,7 @@ struct VelocityKernel {
       const double p = std::min(std::max(old + s.nmass(i) * (s.target(i) - vn), 0.0), s.limit(i));
       s.pn(i) = p;
       change = std::max(change, std::abs(p - old));
+      scale = std::max(scale, p);
       s.apply(a, b, i, (p - old) * n);
     }
     for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
@@ -118,10 +131,11 @@ struct VelocityKernel {
       }
       s.pt1(i) = q1;
       s.pt2(i) = q2;
-      change = std::max(change, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
+      change = std::max(change, std::hypot(q1 - o1, q2 - o2));
       s.apply(a, b, i, (q1 - o1) * u1 + (q2 - o2) * u2);
     }
     s.change(m) = change;
+    s.scale(m) = scale;
   }
 };
 

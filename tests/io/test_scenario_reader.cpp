@@ -57,8 +57,11 @@ TEST_CASE("every element of the full example lands in its Scenario field", "[io]
   CHECK(sim.threads == 2);
   CHECK(sim.time_step_s == 0.005);
   CHECK(sim.steps == 4000);   // duration 20 s / 0.005 s
-  CHECK(sim.solver_iterations == 25);
-  CHECK(sim.solver_tolerance == 1e-6);
+  CHECK(sim.solver == SimulationSettings::Solver::Apgd);
+  CHECK(sim.solver_tolerance == 1e-3);
+  CHECK(sim.solver_max_iterations == 250);
+  CHECK(sim.solver_reference_speed_mps == 0.4);
+  CHECK(sim.split_impulse_iterations == 12);
   CHECK(sim.seed == 42);
   CHECK(sim.friction == SimulationSettings::Friction::Pyramid);
   CHECK(sim.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting);
@@ -344,4 +347,21 @@ TEST_CASE("mesh and floe-file paths are resolved against the scenario's director
   const Scenario dp = readScenarioFile(data("scenario_dp.xml"));
   std::ifstream floes(dp.scene.ice_field.floe_file_path);
   CHECK(floes.good());
+}
+
+TEST_CASE("<solver_iterations> is the paper's fixed count: error control off, exclusive with a tolerance",
+          "[io][scenario][solver]") {
+  const Scenario d = readScenarioText("<scenario/>", "d.xml", ".", {});
+  CHECK(d.simulation.solver_tolerance > 0);   // error control is the default
+  const Scenario f =
+      readScenarioText("<scenario><simulation><solver_iterations>7</solver_iterations></simulation></scenario>",
+                       "f.xml", ".", {});
+  CHECK(f.simulation.solver_max_iterations == 7);
+  CHECK(f.simulation.solver_tolerance == 0);
+  CHECK_THAT(scenarioError("<scenario><simulation><solver_iterations>7</solver_iterations>"
+                           "<solver_tolerance>1e-3</solver_tolerance></simulation></scenario>",
+                           {}),
+             Contains("solver_iterations") && Contains("solver_tolerance"));
+  CHECK_THAT(scenarioError("<scenario><simulation><solver>gauss</solver></simulation></scenario>", {}),
+             Contains("/scenario/simulation/solver") && Contains("pgs") && Contains("apgd"));
 }

@@ -51,7 +51,7 @@ TEST_CASE("an off-centre floe-floe impact with friction conserves linear and ang
   momentum(w, p0, l0);
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
-  const SolverStats stats = solver.solveVelocities(w, contacts, joints, SolverSettings{}, 0.01);
+  const SolverStats stats = solver.solveVelocities(w, contacts, joints, SolverSettings::fixedIterations(10), 0.01);
   momentum(w, p1, l1);
   CHECK(contacts.impulse_normal_Ns(0) + contacts.impulse_normal_Ns(1) > 0);   // they did collide
   CHECK((p1 - p0).norm() < 1e-9 * p0.norm());

@@ -10,7 +10,8 @@ using namespace icetank::test;
 
 namespace {
 
-std::uint64_t runField(int threads, SimulationSettings::VesselConstraints mode) {
+std::uint64_t runField(int threads, SimulationSettings::VesselConstraints mode,
+                       SimulationSettings::Solver method = SimulationSettings::Solver::Pgs) {
   Runtime::instance()->setThreads(threads);
   World w = makeFieldScene(3000, 11);
   ContactBuffers contacts;
@@ -18,6 +19,7 @@ std::uint64_t runField(int threads, SimulationSettings::VesselConstraints mode) 
   std::vector<PrismaticJoint> joints;
   SolverSettings settings;
   settings.vessel_constraints = mode;
+  settings.method = method;
   const double dt = 0.01;
   for (int step = 0; step < 4; ++step) {
     solver_detail::makeNeighbourContacts(w, contacts, {});
@@ -38,5 +40,15 @@ TEST_CASE("the solve is bit-identical at 1 and 2 threads on a 3000-floe field", 
     CHECK(h1 == h2);
     CHECK(h1 != 0);
   }
+  Runtime::instance()->setThreads(before);
+}
+
+TEST_CASE("the APGD solve is bit-identical at 1 and 2 threads on a 3000-floe field", "[solver][determinism][apgd]") {
+  const int before = Runtime::instance()->threads();
+  const auto apgd = SimulationSettings::Solver::Apgd;
+  const std::uint64_t h1 = runField(1, SimulationSettings::VesselConstraints::Sequential, apgd);
+  const std::uint64_t h2 = runField(2, SimulationSettings::VesselConstraints::Sequential, apgd);
+  CHECK(h1 == h2);
+  CHECK(h1 != runField(1, SimulationSettings::VesselConstraints::Sequential));   // a different solver ran
   Runtime::instance()->setThreads(before);
 }

@@ -56,8 +56,8 @@ TEST_CASE("with a tolerance the warm-started solve of a settled stack stops befo
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
   SolverSettings settings;
-  settings.iterations = 50;
-  settings.tolerance_Ns = 1e-6;
+  settings.max_iterations = 50;
+  settings.tolerance = 1e-6;   // of the 1 m/s reference speed
   const double dt = 0.01;
   SolverStats first, last;
   for (int step = 0; step < 50; ++step) {
@@ -72,6 +72,7 @@ TEST_CASE("with a tolerance the warm-started solve of a settled stack stops befo
   }
   CHECK(first.iterations > last.iterations);
   CHECK(last.iterations < 50);
-  CHECK(last.last_change_Ns < 1e-6);
+  CHECK(last.converged);
+  CHECK(last.error_estimate <= 1e-6);
   CHECK(last.residual_mps < 1e-6);
 }
