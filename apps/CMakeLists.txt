@@ -10,8 +10,11 @@ add_executable(icetank
   cmd_render.cpp
   cmd_view.cpp
   cmd_sweep.cpp
+  cli_values.cpp
+  view_files.cpp
+  view_server.cpp
 )
-target_link_libraries(icetank PRIVATE icetank_library icetank_warnings icetank_sweep)
+target_link_libraries(icetank PRIVATE icetank_library icetank_warnings icetank_sweep Threads::Threads)   # view server
 if(TARGET MPI::MPI_CXX)
   target_link_libraries(icetank PRIVATE MPI::MPI_CXX)   # `icetank sweep` under mpirun (scenarios/sweep)
 endif()

@@ -1,6 +1,7 @@
 // icetank field: generates the ice field of a scenario alone (no simulation), prints what the paper reports
 // for it (achieved concentration, floe count, generation time; Metrikin Sec. 4.3.2), draws an SVG top view
 // (like Fig. 15) and optionally writes the floes as a floe file (io/floe_file.hpp) for editing and re-use.
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 #include "io/floe_file.hpp"
 #include "io/input_error.hpp"
@@ -10,6 +11,7 @@
 #include "scenarios/icefield/ice_field.hpp"
 
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -26,19 +28,15 @@ void usage() {
 
 int fieldCommand(const Args& args) {
   std::string scenario_arg, svg_path, floes_path;
-  int threads = 0;
+  std::optional<int> threads;   // not given: the scenario's <threads>
   bool seed_given = false;
   std::uint64_t seed = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--svg") svg_path = value();
-    else if (a == "--floes") floes_path = value();
-    else if (a == "--threads") threads = std::stoi(value());
-    else if (a == "--seed") seed = std::stoull(value()), seed_given = true;
+    if (a == "--svg") svg_path = optionValue(args, i);
+    else if (a == "--floes") floes_path = optionValue(args, i);
+    else if (a == "--threads") threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
+    else if (a == "--seed") seed = unsignedOption(a, optionValue(args, i)), seed_given = true;
     else if (a == "--help" || a == "-h") {
       usage();
       return 0;
@@ -59,7 +57,7 @@ int fieldCommand(const Args& args) {
   }
   try {
     const Scenario scenario = loadScenario(scenario_arg);
-    Runtime runtime(threads > 0 ? threads : scenario.simulation.threads);
+    Runtime runtime(threads ? *threads : scenario.simulation.threads);   // 0: all hardware threads
     IceFieldSpec spec = scenario.scene.ice_field;
     if (seed_given) spec.seed = seed;
     const IceFieldResult field =

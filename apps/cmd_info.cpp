@@ -1,6 +1,8 @@
 // icetank info: what was built and how it will run.
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 #include "icetank_build_info.hpp"
+#include "io/scenario.hpp"
 #include "kernels/runtime.hpp"
 
 #include <iostream>
@@ -9,8 +11,11 @@ namespace icetank::cli {
 
 int infoCommand(const Args& args) {
   int threads = 0;
-  for (std::size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == "--threads") threads = std::stoi(args[i + 1]);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a != "--threads") throw UsageError("unknown argument '" + a + "'; expected [--threads N]");
+    threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
+  }
   Runtime runtime(threads);
   std::cout << "icetank " << ICETANK_VERSION << "\n"
             << "build type:      " << ICETANK_BUILD_TYPE << "\n"

@@ -1,11 +1,12 @@
 // icetank mesh inspect FILE.obj [--scale L]: prints what the OBJ file holds as a fluid mesh and as collision
 // pieces (counts, closedness, volume, centre of volume, principal inertia per unit density, every defect);
 // exit 1 when it cannot serve as a fluid mesh. `icetank mesh hull ...` is apps/cmd_mesh_hull.cpp.
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "io/detail/text_number.hpp"
 #include "io/obj_mesh.hpp"
 
 #include <iostream>
+#include <limits>
 
 namespace icetank::cli {
 
@@ -19,11 +20,8 @@ int inspect(const Args& args) {
   std::string path;
   double scale = 1.0;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--scale" && i + 1 < args.size()) {
-      if (!detail::parseFiniteDouble(args[++i], scale) || !(scale > 0)) {
-        std::cerr << "icetank mesh inspect: --scale expects a number > 0, got '" << args[i] << "'\n";
-        return 2;
-      }
+    if (args[i] == "--scale") {
+      scale = numberOption("--scale", optionValue(args, i), 0, std::numeric_limits<double>::infinity(), true);
     } else if (path.empty() && args[i].rfind("--", 0) != 0) {
       path = args[i];
     } else {

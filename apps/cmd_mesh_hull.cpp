@@ -1,12 +1,13 @@
 // icetank mesh hull TYPE [--name value ...] --out PREFIX: writes PREFIX_fluid.obj and PREFIX_collision.obj of a
 // parametric hull (scenarios/hulls.hpp) and prints its volumes and the collision pieces' excess volume.
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 #include "io/input_error.hpp"
 #include "scenarios/hulls.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,11 +47,8 @@ int meshHullCommand(const Args& args) {
       prefix = text;
       continue;
     }
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0')
-      throw InputError("", "command line --" + name, "expects a number, got '" + text + "'");
-    params.emplace_back(name, v);
+    // Any finite number here; makeHullByName checks each parameter's own range and names it.
+    params.emplace_back(name, numberOption(a, text, -std::numeric_limits<double>::infinity()));
   }
   if (prefix.empty()) {
     std::cerr << "icetank mesh hull: --out PREFIX is required\n";

@@ -3,15 +3,16 @@
 // Quick-look top view of a result file (issue 8): the snapshot nearest to T, or with --every N every Nth
 // snapshot as a numbered sequence FILE_000000.png, FILE_000001.png, ... that ffmpeg turns into a film:
 //   ffmpeg -framerate 25 -i FILE_%06d.png -pix_fmt yuv420p film.mp4
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 #include "io/png_writer.hpp"
 #include "io/result_reader.hpp"
 #include "io/top_view_render.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -19,23 +20,18 @@ namespace icetank::cli {
 
 namespace {
 
+constexpr std::int64_t kMaxEvery = 1'000'000'000;   // a stride beyond any snapshot count
+
 int usage(const std::string& problem) {
   std::cerr << "icetank render: " << problem << "\n"
             << "usage: icetank render RESULT.h5 --time T --png FILE.png [--every N] [--width PX]\n"
             << "                      [--color generation|speed|id] [--speed-max V]\n"
-            << "  --time T       seconds; the snapshot nearest to T is drawn\n"
-            << "  --every N      instead of --time: every Nth snapshot, as FILE_000000.png, FILE_000001.png, ...\n"
-            << "  --width PX     image width in pixels (default 1200; the height follows the tank)\n"
+            << "  --time T       seconds >= 0; the snapshot nearest to T is drawn\n"
+            << "  --every N      (N >= 1) instead of --time: every Nth snapshot, as FILE_000000.png, FILE_000001.png, ...\n"
+            << "  --width PX     image width, 8..20000 pixels (default 1200; the height follows the tank)\n"
             << "  --color        floe colouring (default generation)\n"
             << "  --speed-max V  top of the speed colour scale [m/s] (default: each snapshot's maximum)\n";
   return 2;
-}
-
-std::optional<double> number(const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size()) return std::nullopt;
-  return v;
 }
 
 std::string sequenceName(const std::string& png, std::size_t k) {
@@ -52,7 +48,7 @@ std::string sequenceName(const std::string& png, std::size_t k) {
 int renderCommand(const Args& args) {
   std::string result, png;
   std::optional<double> time_s;
-  long every = 0;
+  std::int64_t every = 0;
   RenderOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -62,19 +58,13 @@ int renderCommand(const Args& args) {
          a == "--speed-max") && !has_value)
       return usage(a + " needs a value");
     if (a == "--time") {
-      time_s = number(args[++i]);
-      if (!time_s) return usage("--time wants seconds, got '" + args[i] + "'");
+      time_s = numberOption(a, args[++i], 0);
     } else if (a == "--png") {
       png = args[++i];
     } else if (a == "--every") {
-      const auto v = number(args[++i]);
-      if (!v || *v < 1 || *v != static_cast<double>(static_cast<long>(*v)))
-        return usage("--every wants a whole number >= 1, got '" + args[i] + "'");
-      every = static_cast<long>(*v);
+      every = integerOption(a, args[++i], 1, kMaxEvery);
     } else if (a == "--width") {
-      const auto v = number(args[++i]);
-      if (!v || *v < 8 || *v > 20000) return usage("--width wants 8..20000 pixels, got '" + args[i] + "'");
-      options.width_px = static_cast<int>(*v);
+      options.width_px = static_cast<int>(integerOption(a, args[++i], 8, 20000));
     } else if (a == "--color") {
       const std::string c = args[++i];
       if (c == "generation") options.color_by = RenderColorBy::Generation;
@@ -82,9 +72,7 @@ int renderCommand(const Args& args) {
       else if (c == "id") options.color_by = RenderColorBy::Id;
       else return usage("--color wants generation, speed or id, got '" + c + "'");
     } else if (a == "--speed-max") {
-      const auto v = number(args[++i]);
-      if (!v || !(*v > 0)) return usage("--speed-max wants a speed > 0 in m/s, got '" + args[i] + "'");
-      options.speed_max_mps = *v;
+      options.speed_max_mps = numberOption(a, args[++i], 0, std::numeric_limits<double>::infinity(), true);
     } else if (!a.empty() && a[0] == '-') {
       return usage("unknown option '" + a + "'");
     } else if (result.empty()) {

@@ -1,6 +1,8 @@
 // icetank run: loads a scenario (a file, or a built-in one by name), runs it with a progress line, and ends
 // with per-stage timings, the wall-clock time and the ratio of simulated to wall time (Metrikin Sec. 6).
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
+#include "io/output_directory.hpp"
 #include "io/input_error.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
@@ -10,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 namespace icetank::cli {
@@ -29,18 +32,16 @@ std::string formatDuration(double s) {
 
 int runCommand(const Args& args) {
   std::string scenario_arg, out_dir;
-  int threads = 0;
-  std::int64_t steps = -1;
+  std::optional<int> threads;   // not given: the scenario's <threads>
+  std::int64_t steps = -1;      // not given: the scenario's <steps> or <duration_s>
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--threads") threads = std::stoi(value());
-    else if (a == "--out") out_dir = value();
-    else if (a == "--steps") steps = std::stoll(value());
+    if (a == "--threads") threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
+    else if (a == "--out") {
+      out_dir = optionValue(args, i);
+      if (const std::string problem = outputDirectoryProblem(out_dir); !problem.empty()) throw UsageError("--out " + problem);
+    } else if (a == "--steps") steps = integerOption(a, optionValue(args, i), 1, kMaxSteps);
     else if (a == "--quiet") quiet = true;
     else if (!a.empty() && a[0] == '-') {
       std::cerr << "icetank run: unknown option " << a << "\n";
@@ -49,6 +50,8 @@ int runCommand(const Args& args) {
   }
   if (scenario_arg.empty()) {
     std::cerr << "usage: icetank run SCENARIO.xml|NAME [--threads N] [--out DIR] [--steps N] [--quiet]\n"
+              << "  --threads N  worker threads, 0.." << kMaxThreads << " (0: all hardware threads; default: the scenario's)\n"
+              << "  --steps N    steps to run, 1.." << kMaxSteps << " (default: the scenario's)\n"
               << "built-in scenarios:";
     for (const auto& b : builtinScenarios()) std::cerr << " " << b.name;
     std::cerr << "\n";
@@ -61,8 +64,7 @@ int runCommand(const Args& args) {
     std::cerr << "icetank run: " << e.what() << "\n";
     return 1;
   }
-  if (threads <= 0) threads = scenario.simulation.threads;
-  Runtime runtime(threads);
+  Runtime runtime(threads ? *threads : scenario.simulation.threads);   // 0: all hardware threads
 
   SimulationOptions opts;
   opts.output_directory = out_dir;

@@ -2,7 +2,10 @@
 // description, expands the runs, checks every run's scenario before any run starts, then executes what is
 // not complete yet — J child processes at a time on one machine, across ranks under mpirun, or the single
 // run of a Slurm array task — and writes the summary (scenarios/sweep/).
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
+#include "io/output_directory.hpp"
+#include "io/scenario.hpp"
 #include "io/input_error.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/sweep/local_executor.hpp"
@@ -16,32 +19,24 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 namespace icetank::cli {
 
 namespace {
 
+constexpr std::int64_t kMaxJobs = 4096;   // child processes at a time; far beyond any one machine's cores
+constexpr std::int64_t kMaxTask = std::numeric_limits<std::int64_t>::max();   // run indices are int64
+
 const char* const kUsage =
     "usage: icetank sweep SWEEP.xml --out DIR [--jobs J] [--task N] [--dry-run] [--summary-only] [--retry-failed] [--quiet]\n"
-    "  --jobs J         runs at a time on this machine (default: cores / threads_per_run)\n"
-    "  --task N         run only run N (also SLURM_ARRAY_TASK_ID); collect with --summary-only\n"
+    "  --jobs J         runs at a time on this machine, 1..4096 (default: cores / threads_per_run)\n"
+    "  --task N         run only run N >= 0 (also SLURM_ARRAY_TASK_ID); collect with --summary-only\n"
     "  --dry-run        check the sweep and list its runs; run nothing\n"
     "  --summary-only   write DIR/summary.h5 and summary.csv from the run folders\n"
     "  --retry-failed   run again the runs that have a FAILED marker\n"
     "under mpirun -n K: rank 0 hands out the runs to ranks 1..K-1\n";
-
-bool parseIndex(const std::string& text, std::int64_t* out) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(text, &used);
-    if (used != text.size() || v < 0) return false;
-    *out = v;
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 void printRun(const SweepPlan& plan, const SweepRun& run, const std::string& rejected) {
   std::cout << "  " << sweepRunFolderName(run.index) << ":";
@@ -61,24 +56,12 @@ int sweepCommand(const Args& args) {
   bool dry_run = false, summary_only = false, retry_failed = false, quiet = false, child = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--out") out_dir = value();
-    else if (a == "--jobs") {
-      std::int64_t j = 0;
-      if (!parseIndex(value(), &j) || j < 1) {
-        std::cerr << "icetank sweep: --jobs needs a whole number >= 1\n";
-        return 2;
-      }
-      jobs = static_cast<int>(std::min<std::int64_t>(j, 4096));
-    } else if (a == "--task") {
-      if (!parseIndex(value(), &task)) {
-        std::cerr << "icetank sweep: --task needs a run index >= 0\n";
-        return 2;
-      }
-    } else if (a == "--dry-run") dry_run = true;
+    if (a == "--out") {
+      out_dir = optionValue(args, i);
+      if (const std::string problem = outputDirectoryProblem(out_dir); !problem.empty()) throw UsageError("--out " + problem);
+    } else if (a == "--jobs") jobs = static_cast<int>(integerOption(a, optionValue(args, i), 1, kMaxJobs));
+    else if (a == "--task") task = integerOption(a, optionValue(args, i), 0, kMaxTask);
+    else if (a == "--dry-run") dry_run = true;
     else if (a == "--summary-only") summary_only = true;
     else if (a == "--retry-failed") retry_failed = true;
     else if (a == "--quiet") quiet = true;
@@ -97,12 +80,7 @@ int sweepCommand(const Args& args) {
     return 2;
   }
   if (task < 0 && !summary_only && !dry_run)
-    if (const char* slurm = std::getenv("SLURM_ARRAY_TASK_ID")) {
-      if (!parseIndex(slurm, &task)) {
-        std::cerr << "icetank sweep: SLURM_ARRAY_TASK_ID='" << slurm << "' is not a run index\n";
-        return 2;
-      }
-    }
+    if (const char* slurm = std::getenv("SLURM_ARRAY_TASK_ID")) task = integerOption("SLURM_ARRAY_TASK_ID", slurm, 0, kMaxTask);
 
   SweepPlan plan;
   std::vector<std::string> rejected;

@@ -1,4 +1,5 @@
 // `icetank`: the command line. Dispatches to one sub-command per file (see commands.hpp).
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 
 #include <cstring>
@@ -41,6 +42,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[1], c.name) == 0) {
       try {
         return c.fn(args);
+      } catch (const icetank::cli::UsageError& e) {
+        std::cerr << "icetank " << c.name << ": " << e.what() << "\n";
+        return 2;
       } catch (const std::exception& e) {
         std::cerr << "icetank " << c.name << ": error: " << e.what() << "\n";
         return 1;

@@ -1,6 +1,7 @@
 // Floe files (io/floe_file.hpp; the format is documented in docs/scenario.md, "Floe files").
 #include "io/floe_file.hpp"
 
+#include "io/detail/input_path.hpp"
 #include "io/detail/text_number.hpp"
 #include "io/input_error.hpp"
 #include "kernels/geometry/polygon.hpp"
@@ -233,6 +234,7 @@ std::vector<FloeSpec> readFloeText(const std::string& text, const std::string& s
 }
 
 std::vector<FloeSpec> readFloeFile(const std::string& path, const FloeFileDefaults& defaults) {
+  detail::rejectDirectory(path, "a floe file (text, one floe a line)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the floe file; expected a readable text file");
   std::ostringstream ss;

@@ -3,6 +3,7 @@
 
 #include "icetank_build_info.hpp"
 #include "io/input_error.hpp"
+#include "io/output_directory.hpp"
 #include "io/xdmf_writer.hpp"
 #include "kernels/parallel.hpp"
 #include "kernels/runtime.hpp"
@@ -185,6 +186,8 @@ VesselGeometry captureVesselGeometry(const World& world) {
 ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads) : scenario_(scenario) {
   const OutputSettings& o = scenario_.output;
   namespace fs = std::filesystem;
+  if (const std::string problem = outputDirectoryProblem(out_dir); !problem.empty())
+    throw InputError(scenario_.source_path, "/scenario/output/directory", problem);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec)

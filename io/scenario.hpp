@@ -14,6 +14,13 @@
 namespace icetank {
 
 // ---- <simulation> ----
+// The most steps one run may take, from <steps>, <duration_s>/<time_step_s> or `run --steps`. A step costs at
+// least microseconds, so 10^9 steps are days of wall time, far beyond any tank test; and the simulated time,
+// a sum of 10^9 time steps in double precision, stays accurate to about 1e-7 of itself (docs/scenario.md).
+inline constexpr std::int64_t kMaxSteps = 1'000'000'000;
+// The most worker threads (<threads>, `--threads`).
+inline constexpr int kMaxThreads = 4096;
+
 struct SimulationSettings {
   int threads = 0;                  // 0: all hardware threads (the command line overrides)
   double time_step_s = 0.01;

@@ -2,6 +2,7 @@
 // Metrikin Sec. 3.1, then check the rules that tie values together.
 #include "io/scenario_reader.hpp"
 
+#include "io/detail/input_path.hpp"
 #include "io/detail/scenario_sections.hpp"
 #include "io/detail/xml_element.hpp"
 #include "io/input_error.hpp"
@@ -103,6 +104,7 @@ Scenario readScenarioText(const std::string& xml, const std::string& source_name
 }
 
 Scenario readScenarioFile(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  detail::rejectDirectory(path, "a scenario XML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the scenario file; expected a readable XML file");
   std::ostringstream ss;

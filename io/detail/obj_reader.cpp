@@ -1,6 +1,7 @@
 // OBJ reading on top of tinyobjloader (io/detail/obj_reader.hpp).
 #include "io/detail/obj_reader.hpp"
 
+#include "io/detail/input_path.hpp"
 #include "io/input_error.hpp"
 
 #include <tiny_obj_loader.h>
@@ -76,6 +77,7 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 ObjTriangles readObjTriangles(const std::string& path, double scale) {
   if (!(scale > 0) || !std::isfinite(scale))
     throw InputError(path, "scale", "scale lambda = " + std::to_string(scale) + "; expected a finite value > 0");
+  rejectDirectory(path, "a Wavefront OBJ file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the mesh file; expected a readable Wavefront OBJ file");
   std::ostringstream ss;

@@ -1,6 +1,9 @@
 // <simulation> and <output> sections, distributions and paths (io/detail/scenario_sections.hpp).
 #include "io/detail/scenario_sections.hpp"
 
+#include "io/output_directory.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -69,14 +72,31 @@ bool readDistribution(XmlElement& parent, const char* name, Distribution& d, Ran
   return true;
 }
 
+namespace {
+// duration_s / time_step_s rounded, checked before it is converted: a quotient beyond the int64 range (a
+// time step of 4.9e-324 s gives infinity) would otherwise convert to garbage, and it did turn into 1 step.
+std::int64_t stepsForDuration(const XmlElement& e, double duration_s, double time_step_s) {
+  const double steps = std::round(duration_s / time_step_s);
+  if (!(steps <= static_cast<double>(kMaxSteps))) {
+    std::ostringstream s;
+    s.precision(6);
+    s << "duration_s / time_step_s = " << duration_s << " s / " << time_step_s << " s = " << duration_s / time_step_s
+      << " steps, more than the limit of " << kMaxSteps << " steps; expected a shorter duration_s or a longer "
+      << "time_step_s (docs/scenario.md, run length)";
+    e.failAt("duration_s", s.str());
+  }
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(steps));   // a duration under half a step: 1 step
+}
+}  // namespace
+
 void readSimulationSection(XmlElement& e, SimulationSettings& s) {
-  e.integer("threads", s.threads, closed(0, 4096));
+  e.integer("threads", s.threads, closed(0, kMaxThreads));
   e.number("time_step_s", s.time_step_s, positive());
-  const bool has_steps = e.integer("steps", s.steps, atLeast(1));
+  const bool has_steps = e.integer("steps", s.steps, closed(1, static_cast<double>(kMaxSteps)));
   double duration_s = 0;
   if (e.number("duration_s", duration_s, positive())) {
     if (has_steps) e.failAt("duration_s", "is given together with <steps>; expected one of them");
-    s.steps = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(duration_s / s.time_step_s)));
+    s.steps = stepsForDuration(e, duration_s, s.time_step_s);
   }
   e.integer("solver_iterations", s.solver_iterations, closed(1, 100000));
   e.number("solver_tolerance_Ns", s.solver_tolerance, nonNegative());
@@ -90,8 +110,8 @@ void readSimulationSection(XmlElement& e, SimulationSettings& s) {
 }
 
 void readOutputSection(XmlElement& e, OutputSettings& s) {
-  if (e.text("directory", s.directory) && s.directory.empty())
-    e.failAt("directory", "is empty; expected a directory path");
+  if (e.text("directory", s.directory))
+    if (const std::string problem = outputDirectoryProblem(s.directory); !problem.empty()) e.failAt("directory", problem);
   e.text("csv_file", s.csv_file);
   e.text("hdf5_file", s.hdf5_file);
   e.integer("digits", s.digits, closed(1, 17));

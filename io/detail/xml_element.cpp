@@ -46,8 +46,19 @@ std::string Range::describe() const {
   return "a finite number";
 }
 
+std::string duplicateAttribute(pugi::xml_node node) {
+  std::set<std::string> seen;
+  for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute())
+    if (!seen.insert(a.name()).second) return a.name();
+  return "";
+}
+
 XmlElement::XmlElement(pugi::xml_node node, std::string path, const XmlContext& context)
-    : node_(node), path_(std::move(path)), context_(&context) {}
+    : node_(node), path_(std::move(path)), context_(&context) {
+  if (const std::string twice = duplicateAttribute(node_); !twice.empty())
+    failAt("@" + twice, "is given twice on <" + std::string(node_.name()) +
+                            ">; expected each attribute at most once (which value should win is unclear)");
+}
 
 std::string XmlElement::overrideNote(const std::string& path) const {
   return context_->override_paths.count(path) ? " (this value comes from an override)" : "";

@@ -39,8 +39,14 @@ struct XmlContext {
   std::set<std::string> override_paths;   // "/scenario/scene/ice/thickness_m", "...@x"
 };
 
+// The name of the first attribute that `node` carries twice, or "". XML forbids a repeated attribute, but
+// pugixml keeps both for speed, and a reader asking for the name gets the first: refuse it instead of letting
+// one value win silently.
+std::string duplicateAttribute(pugi::xml_node node);
+
 class XmlElement {
  public:
+  // Throws an InputError naming the element and the attribute when `node` repeats an attribute.
   XmlElement(pugi::xml_node node, std::string path, const XmlContext& context);
 
   const std::string& path() const { return path_; }

@@ -2,7 +2,10 @@
 // and attributes (typos), and checks value lists and ranges before anything is expanded.
 #include "scenarios/sweep/sweep_description.hpp"
 
+#include "io/detail/input_path.hpp"
+#include "io/detail/xml_element.hpp"
 #include "io/input_error.hpp"
+#include "io/scenario.hpp"
 #include "scenarios/builtin.hpp"
 
 #include <pugixml.hpp>
@@ -32,6 +35,8 @@ std::vector<std::string> splitBlanks(const std::string& text) {
 // Rejects attributes of `node` that are not in `allowed` (a typo must not be silently ignored).
 void checkAttributes(const pugi::xml_node& node, const std::set<std::string>& allowed, const std::string& file,
                      const std::string& element) {
+  if (const std::string twice = detail::duplicateAttribute(node); !twice.empty())
+    throw InputError(file, element + "@" + twice, "is given twice; expected each attribute at most once");
   for (const pugi::xml_attribute& a : node.attributes()) {
     if (allowed.count(a.name())) continue;
     std::string list;
@@ -223,6 +228,9 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
     } else if (n == "steps") {
       checkAttributes(c, {}, file, el);
       d.steps = requireInteger(text, file, el, 1);
+      if (d.steps > kMaxSteps)
+        throw InputError(file, el, "'" + text + "' is more than the limit of " + std::to_string(kMaxSteps) +
+                                       " steps (docs/scenario.md, run length)");
     } else if (n == "threads_per_run") {
       checkAttributes(c, {}, file, el);
       d.threads_per_run = static_cast<int>(requireInteger(text, file, el, 1));
@@ -275,6 +283,7 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
 }
 
 SweepDescription readSweepFile(const std::string& path) {
+  detail::rejectDirectory(path, "a sweep XML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the sweep file");
   std::stringstream ss;

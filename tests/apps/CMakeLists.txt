@@ -12,3 +12,14 @@ set_tests_properties(test_sweep_cli PROPERTIES TIMEOUT 300)
 add_test(NAME viewer.headless_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:icetank> ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.headless_chromium PROPERTIES TIMEOUT 600)
+
+# Strict numeric command-line options of every sub-command (issue 15): junk, range, overflow, --out /.
+add_test(NAME cli.option_values COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_values_test.sh $<TARGET_FILE:icetank>
+         ${CMAKE_CURRENT_BINARY_DIR}/cli_values_work)
+set_tests_properties(cli.option_values PROPERTIES TIMEOUT 300)
+
+# icetank view attacked on loopback (issue 15): traversal, symlinks out, long paths, idle and parallel
+# clients, methods, oversized header, SIGTERM. Debian's python3, standard library only.
+add_test(NAME view_server.attacks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_server_test.py
+         $<TARGET_FILE:icetank>)
+set_tests_properties(view_server.attacks PROPERTIES TIMEOUT 120)

@@ -107,6 +107,11 @@ TEST_CASE("Seeds follow the rule: fixed, base plus index, or a distinct mixed se
 }
 
 TEST_CASE("Bad sweep descriptions are InputErrors naming the element", "[scenarios][sweep]") {
+  CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m" path="scene/ice/density_kgpm3"><values>0.1</values></parameter>)") ==
+        "/sweep/parameter[1]@path");   // a repeated attribute (issue 15)
+  CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><values>0.1</values></parameter><steps>1000000001</steps>)") ==
+        "/sweep/steps");   // beyond the step limit of io/scenario.hpp
+  CHECK_THROWS_WITH(readSweepFile(kDataDir), Catch::Matchers::Contains("is a directory; expected a sweep XML file"));
   CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><range from="0.9" to="0.6" step="0.1"/></parameter>)") ==
         "/sweep/parameter[1]/range@step");
   CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><range from="0.1" to="0.6" step="0"/></parameter>)") ==
