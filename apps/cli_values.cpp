@@ -2,6 +2,7 @@
 #include "apps/cli_values.hpp"
 
 #include "io/detail/text_number.hpp"
+#include "io/output_directory.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -57,6 +58,11 @@ std::uint64_t unsignedOption(const std::string& option, const std::string& text)
     refuse(option, text, looksWhole(text) ? "is out of range" : "is not an integer",
            "an integer in [0, 18446744073709551615]");
   return v;
+}
+
+const std::string& outputDirectoryOption(const std::string& option, const std::string& text) {
+  if (const std::string problem = outputDirectoryProblem(text); !problem.empty()) throw UsageError(option + " " + problem);
+  return text;
 }
 
 double numberOption(const std::string& option, const std::string& text, double lo, double hi, bool lo_open) {

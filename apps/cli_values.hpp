@@ -28,6 +28,9 @@ std::int64_t integerOption(const std::string& option, const std::string& text, s
 // An unsigned 64-bit integer (seeds): any value in [0, 2^64 - 1].
 std::uint64_t unsignedOption(const std::string& option, const std::string& text);
 
+// An output folder (`--out`): refused when io/output_directory.hpp refuses it (the filesystem root, a file).
+const std::string& outputDirectoryOption(const std::string& option, const std::string& text);
+
 // A finite number in [lo, hi], or in (lo, hi] when lo_open (for "> 0").
 double numberOption(const std::string& option, const std::string& text, double lo,
                     double hi = std::numeric_limits<double>::infinity(), bool lo_open = false);

@@ -2,7 +2,6 @@
 // parametric hull (scenarios/hulls.hpp) and prints its volumes and the collision pieces' excess volume.
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "io/input_error.hpp"
 #include "scenarios/hulls.hpp"
 
 #include <cstdio>

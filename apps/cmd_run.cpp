@@ -2,7 +2,6 @@
 // with per-stage timings, the wall-clock time and the ratio of simulated to wall time (Metrikin Sec. 6).
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "io/output_directory.hpp"
 #include "io/input_error.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
@@ -38,10 +37,8 @@ int runCommand(const Args& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--threads") threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
-    else if (a == "--out") {
-      out_dir = optionValue(args, i);
-      if (const std::string problem = outputDirectoryProblem(out_dir); !problem.empty()) throw UsageError("--out " + problem);
-    } else if (a == "--steps") steps = integerOption(a, optionValue(args, i), 1, kMaxSteps);
+    else if (a == "--out") out_dir = outputDirectoryOption(a, optionValue(args, i));
+    else if (a == "--steps") steps = integerOption(a, optionValue(args, i), 1, kMaxSteps);
     else if (a == "--quiet") quiet = true;
     else if (!a.empty() && a[0] == '-') {
       std::cerr << "icetank run: unknown option " << a << "\n";

@@ -4,9 +4,8 @@
 // run of a Slurm array task — and writes the summary (scenarios/sweep/).
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "io/output_directory.hpp"
-#include "io/scenario.hpp"
 #include "io/input_error.hpp"
+#include "io/scenario.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/sweep/local_executor.hpp"
 #include "scenarios/sweep/mpi_executor.hpp"
@@ -56,10 +55,8 @@ int sweepCommand(const Args& args) {
   bool dry_run = false, summary_only = false, retry_failed = false, quiet = false, child = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--out") {
-      out_dir = optionValue(args, i);
-      if (const std::string problem = outputDirectoryProblem(out_dir); !problem.empty()) throw UsageError("--out " + problem);
-    } else if (a == "--jobs") jobs = static_cast<int>(integerOption(a, optionValue(args, i), 1, kMaxJobs));
+    if (a == "--out") out_dir = outputDirectoryOption(a, optionValue(args, i));
+    else if (a == "--jobs") jobs = static_cast<int>(integerOption(a, optionValue(args, i), 1, kMaxJobs));
     else if (a == "--task") task = integerOption(a, optionValue(args, i), 0, kMaxTask);
     else if (a == "--dry-run") dry_run = true;
     else if (a == "--summary-only") summary_only = true;

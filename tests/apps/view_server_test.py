@@ -17,6 +17,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 SECRET = b"SECRET-OUTSIDE-THE-VIEWER-FOLDER"
@@ -30,9 +31,16 @@ def check(ok, what):
 
 
 def request(port, raw, timeout=5.0):
-    """Sends raw bytes, returns (status code or None, whole response)."""
-    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
-        s.sendall(raw)
+    """Sends raw bytes, returns (status code or None, whole response); (None, b"") when nobody listens."""
+    try:
+        s = socket.create_connection(("127.0.0.1", port), timeout=timeout)
+    except OSError:
+        return None, b""
+    with s:
+        try:
+            s.sendall(raw)
+        except OSError:
+            pass
         data = b""
         while True:
             try:
@@ -74,6 +82,24 @@ def make_viewer(root):
     with open(result, "wb") as f:
         f.write(b"\x89HDF\r\n\x1a\n" + bytes(range(256)) * 64)
     return viewer, result
+
+
+def trickle(port, out):
+    """A slow client: one byte of a never-ending header every 0.4 s, for at most 12 s."""
+    t0 = time.monotonic()
+    with socket.create_connection(("127.0.0.1", port), timeout=0.4) as s:
+        s.sendall(b"GET / HTTP/1.1\r\nX-Slow: ")
+        for _ in range(30):
+            try:
+                s.sendall(b"z")
+                data = s.recv(4096)   # waits 0.4 s for the server's answer
+                out["reply"] = data
+                break
+            except socket.timeout:
+                continue
+            except (BrokenPipeError, ConnectionResetError):
+                break
+    out["after_s"] = time.monotonic() - t0
 
 
 def leaked(data):
@@ -126,7 +152,7 @@ def attack(port, result):
                b"/%", b"/%zz", b"/\x01", b"*"]
     for t in targets:
         code, data = get(port, t)
-        check(code in (400, 404) and not leaked(data), "%r refused with %s" % (t, code))
+        check(code in (400, 404) and not leaked(data), "%r gets %s (400 or 404, nothing leaked)" % (t, code))
 
     # ---- long paths: answered, and the server lives on ----
     for n in (255, 256, 300, 4000):
@@ -151,6 +177,9 @@ def attack(port, result):
     # ---- an idle client does not hold up a normal one ----
     idle = socket.create_connection(("127.0.0.1", port), timeout=10)
     idle.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n")   # never finishes its header
+    trickle_result = {}
+    trickler = threading.Thread(target=trickle, args=(port, trickle_result))
+    trickler.start()
     time.sleep(0.2)
     t0 = time.monotonic()
     code, _ = get(port, b"/index.html")
@@ -169,6 +198,10 @@ def attack(port, result):
     idle.close()
     dt = time.monotonic() - t0
     check(reply.startswith(b"HTTP/1.0 408") and dt < 7.0, "the idle client is dropped with 408 after %.1f s" % dt)
+    trickler.join(timeout=15)
+    check(trickle_result.get("reply", b"").startswith(b"HTTP/1.0 408") and trickle_result.get("after_s", 99) < 7.0,
+          "a client sending one header byte every 0.4 s is dropped with 408 after %.1f s (a deadline for the whole "
+          "header, not per read)" % trickle_result.get("after_s", -1))
 
     # ---- 200 parallel requests, all answered ----
     t0 = time.monotonic()

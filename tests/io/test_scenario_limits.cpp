@@ -13,6 +13,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 using namespace icetank;
 using Catch::Matchers::Contains;
 
@@ -37,9 +39,10 @@ std::string outputDirectory(const std::string& dir) {
   return "<scenario><output><directory>" + dir + "</directory></output></scenario>";
 }
 
-// A fresh folder under the system temp directory for one test case.
+// A fresh folder under the system temp directory for one test case (per process: CTest may run the 1- and
+// 2-thread variants at once).
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("icetank_limits_" + name);
+  const fs::path p = fs::temp_directory_path() / ("icetank_limits_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -100,6 +103,7 @@ TEST_CASE("an output directory that resolves to the filesystem root or a kernel 
   CHECK(outputDirectoryProblem((d / "new" / "folder").string()) == "");   // created by the run
   CHECK(outputDirectoryProblem("icetank-out") == "");
   CHECK_THAT(errorOf(outputDirectory("")), Contains("is empty"));
+  fs::remove_all(d);
 }
 
 TEST_CASE("an output directory that exists and is not a directory is refused", "[io][scenario][errors]") {
@@ -109,6 +113,7 @@ TEST_CASE("an output directory that exists and is not a directory is refused", "
   CHECK_THAT(e, Contains("/scenario/output/directory: "));
   CHECK_THAT(e, Contains("exists and is not a directory"));
   CHECK_THAT(outputDirectoryProblem("/dev/null"), Contains("/dev, /proc or /sys"));
+  fs::remove_all(d);
 }
 
 TEST_CASE("a directory given as a mesh, floe or scenario file is named as a directory", "[io][errors]") {
@@ -128,4 +133,5 @@ TEST_CASE("a directory given as a mesh, floe or scenario file is named as a dire
   CHECK_THAT(messageOf([&] { readFloeFile(d.string(), FloeFileDefaults{}); }), Contains("is a directory; expected a floe file"));
   CHECK_THAT(messageOf([&] { readScenarioFile(d.string()); }), Contains("is a directory; expected a scenario XML file"));
   CHECK_THAT(formatMeshReport(inspectMesh(d.string(), 1.0)), Contains("is a directory"));   // icetank mesh inspect
+  fs::remove_all(d);
 }
