@@ -6,6 +6,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,6 +32,7 @@ const char* reasonPhrase(int code) {
     case 200: return "OK";
     case 400: return "Bad Request";
     case 404: return "Not Found";
+    case 403: return "Forbidden";
     case 405: return "Method Not Allowed";
     case 408: return "Request Timeout";
     case 414: return "URI Too Long";
@@ -112,7 +114,26 @@ Received receiveHeader(int fd, std::string& request) {
   }
 }
 
-void serveConnection(int fd, const ViewFiles& files) {
+// A browser names the server it thinks it talks to in Host. Anything but this loopback address and port means
+// a page of another site reached us through DNS rebinding (evil.example resolving to 127.0.0.1), and must not
+// read the result. A request without Host (HTTP/1.0 tools) is let through.
+bool hostAllowed(const std::string& request, int port) {
+  const std::string p = ":" + std::to_string(port);
+  const std::string header = request.substr(0, request.find("\r\n\r\n") + 2);   // the lines, no body
+  for (std::size_t at = header.find("\r\n"); at != std::string::npos && at + 2 < header.size();) {
+    const std::size_t next = header.find("\r\n", at + 2);
+    const std::string line = header.substr(at + 2, next == std::string::npos ? std::string::npos : next - at - 2);
+    at = next;
+    if (line.size() < 5 || strncasecmp(line.c_str(), "host:", 5) != 0) continue;
+    std::string host = line.substr(5);
+    host.erase(0, host.find_first_not_of(" \t"));
+    host.erase(host.find_last_not_of(" \t") + 1);
+    return host == "127.0.0.1" + p || strcasecmp(host.c_str(), ("localhost" + p).c_str()) == 0;
+  }
+  return true;
+}
+
+void serveConnection(int fd, const ViewFiles& files, int port) {
   std::string request;
   switch (receiveHeader(fd, request)) {
     case Received::Closed: return;
@@ -129,6 +150,7 @@ void serveConnection(int fd, const ViewFiles& files) {
   const std::string method = line.substr(0, sp1), target = line.substr(sp1 + 1, sp2 - sp1 - 1);
   const bool head = method == "HEAD";
   if (method != "GET" && !head) return respondError(fd, 405, false);
+  if (!hostAllowed(request, port)) return respondError(fd, 403, head);
   const ViewTarget t = files.resolve(target);
   if (t.status != 200) return respondError(fd, t.status, head);
   respondFile(fd, t, head);
@@ -175,6 +197,10 @@ int listenOnLoopback(int port, int* bound_port, std::string* error) {
 }
 
 void serveViewFiles(int listen_fd, const ViewFiles& files, const std::atomic<bool>& stop, double max_seconds) {
+  sockaddr_in addr{};
+  socklen_t len = sizeof addr;
+  ::getsockname(listen_fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
   const auto slots = std::make_shared<Slots>();
   const auto shared_files = std::make_shared<const ViewFiles>(files);   // outlives this function if need be
   const auto start = Clock::now();
@@ -201,9 +227,9 @@ void serveViewFiles(int listen_fd, const ViewFiles& files, const std::atomic<boo
       ++slots->active;
     }
     try {
-      std::thread([fd, slots, shared_files] {
+      std::thread([fd, port, slots, shared_files] {
         try {
-          serveConnection(fd, *shared_files);
+          serveConnection(fd, *shared_files, port);
         } catch (const std::exception& e) {
           std::cerr << "icetank view: request failed: " << e.what() << "\n";
         } catch (...) {

@@ -6,6 +6,8 @@
 //   one client that never finishes its request holds one slot for at most the receive timeout, not the server;
 // - a request header of at most kMaxHeaderBytes (431 beyond), received within kReceiveTimeout_s (408 after);
 // - GET and HEAD only (405 otherwise), one request per connection (HTTP/1.0 style, "Connection: close");
+// - a Host header other than 127.0.0.1:PORT or localhost:PORT gets 403 (DNS rebinding: a foreign web page
+//   must not read the result through the user's browser);
 // - every request is answered or closed inside its own try block: no request can end the server.
 // Files are chosen by ViewFiles (apps/view_files.hpp) and streamed, never read whole into memory.
 #include "apps/view_files.hpp"

@@ -5,7 +5,8 @@ usage: view_server_test.py ICETANK_BINARY
 
 Builds a throw-away viewer folder (index.html, viewer.js, stand-ins for node_modules/three and h5wasm, and
 symbolic links that point out of it), starts the server on a free port with --max-seconds as a backstop,
-then sends: traversal in every spelling, NUL and control bytes, 256-character and 10 000-character paths,
+then sends: a foreign Host (DNS rebinding), traversal in every spelling, NUL and control bytes, 256- and
+10 000-character paths, a client trickling its header,
 an idle client beside a normal one, 200 parallel requests, methods other than GET/HEAD and an oversized
 header. Finally SIGTERM must end the server with exit status 0. Python standard library only; every socket
 has a timeout, so the test always ends by itself.
@@ -57,8 +58,9 @@ def request(port, raw, timeout=5.0):
     return code, data
 
 
-def get(port, target, method="GET", extra=b""):
-    return request(port, method.encode() + b" " + target + b" HTTP/1.1\r\nHost: x\r\n" + extra + b"\r\n")
+def get(port, target, method="GET", extra=b"", host=None):
+    host = ("127.0.0.1:%d" % port).encode() if host is None else host
+    return request(port, method.encode() + b" " + target + b" HTTP/1.1\r\nHost: " + host + b"\r\n" + extra + b"\r\n")
 
 
 def make_viewer(root):
@@ -141,6 +143,14 @@ def attack(port, result):
     code, data = get(port, b"/", method="HEAD")
     check(code == 200 and data.endswith(b"\r\n\r\n"), "HEAD / answers the header alone")
 
+    # ---- DNS rebinding: a page of another site, resolved to 127.0.0.1, must not read the result ----
+    code, data = get(port, b"/result.h5", host=b"evil.example:%d" % port)
+    check(code == 403 and body not in data, "Host: evil.example gets 403")
+    code, _ = get(port, b"/result.h5", host=b"LocalHost:%d" % port)
+    check(code == 200, "Host: localhost:PORT is served")
+    code, _ = request(port, b"GET /result.h5 HTTP/1.0\r\n\r\n")
+    check(code == 200, "an HTTP/1.0 request without Host is served")
+
     # ---- traversal, every spelling; nothing outside the page's own files ----
     targets = [b"//etc/passwd", b"///etc/passwd", b"/../../etc/passwd", b"/../secret.txt", b"/./../secret.txt",
                b"/%2e%2e/%2e%2e/etc/passwd", b"/%2E%2E/secret.txt", b"/..%2f..%2fetc%2fpasswd", b"/%2Fetc%2Fpasswd",
@@ -176,7 +186,7 @@ def attack(port, result):
 
     # ---- an idle client does not hold up a normal one ----
     idle = socket.create_connection(("127.0.0.1", port), timeout=10)
-    idle.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n")   # never finishes its header
+    idle.sendall(b"GET / HTTP/1.1\r\n")   # never finishes its header
     trickle_result = {}
     trickler = threading.Thread(target=trickle, args=(port, trickle_result))
     trickler.start()
