@@ -6,10 +6,9 @@ usage: view_server_test.py ICETANK_BINARY
 Builds a throw-away viewer folder (index.html, viewer.js, stand-ins for node_modules/three and h5wasm, and
 symbolic links that point out of it), starts the server on a free port with --max-seconds as a backstop,
 then sends: a foreign Host (DNS rebinding), traversal in every spelling, NUL and control bytes, 256- and
-10 000-character paths, a client trickling its header,
-an idle client beside a normal one, 200 parallel requests, methods other than GET/HEAD and an oversized
-header. Finally SIGTERM must end the server with exit status 0. Python standard library only; every socket
-has a timeout, so the test always ends by itself.
+10 000-character paths, an idle client beside a normal one, a client trickling its header, 200 parallel
+requests, methods other than GET/HEAD and an oversized header. Finally SIGTERM must end the server with exit
+status 0. Python standard library only; every socket has a timeout, so the test always ends by itself.
 """
 import concurrent.futures
 import os
