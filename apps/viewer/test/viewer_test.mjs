@@ -60,8 +60,12 @@ try {
   });
   check(ice > 0.005, `floe-coloured pixels cover part of the view (${(100 * ice).toFixed(1)} %)`);
   await page.click("#play");
-  await page.waitForFunction((i) => window.icetankViewer.snapshotIndex > i, s0.snapshotIndex, { timeout: 20000 });
-  const s1 = await page.evaluate(() => ({ ...window.icetankViewer }));
+  // The state is taken in the same evaluation that sees it advance: playback wraps around to snapshot 0 at the
+  // end, and on a loaded machine a second evaluation can come late enough to see it wrapped (a flaky failure).
+  const advanced = await page.waitForFunction(
+      (i) => (window.icetankViewer.snapshotIndex > i ? { ...window.icetankViewer } : null), s0.snapshotIndex,
+      { timeout: 20000 });
+  const s1 = await advanced.jsonValue();
   check(s1.snapshotIndex > s0.snapshotIndex && s1.time_s > s0.time_s,
         `playback advances (snapshot ${s0.snapshotIndex} -> ${s1.snapshotIndex}, t ${s0.time_s} -> ${s1.time_s} s)`);
   await page.screenshot({ path: shot });
