@@ -2,7 +2,8 @@
 // the same process, and prints one machine-readable line per stage and thread count, the parallel speed-up
 // as a ratio against the 1-thread baseline, and the state hash (equal hashes: the runs computed the same).
 //
-//   step_bench SCENARIO|NAME [--steps N] [--threads T] [--warmup W]
+//   step_bench SCENARIO|NAME [--steps N] [--threads T] [--warmup W] [--fixed-iterations N]
+//   (--fixed-iterations N: the solver at N fixed iterations, the set-up before error control, as a baseline)
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
@@ -48,19 +49,24 @@ RunResult runOnce(const Scenario& sc, std::int64_t warmup, std::int64_t steps) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: step_bench SCENARIO|NAME [--steps N] [--threads T] [--warmup W]\n");
+    std::fprintf(stderr, "usage: step_bench SCENARIO|NAME [--steps N] [--threads T] [--warmup W] [--fixed-iterations N]\n");
     return 2;
   }
   std::int64_t steps = 100, warmup = 10;
-  int threads = 2;
+  int threads = 2, fixed_iterations = 0;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--steps") steps = std::atoll(argv[i + 1]);
     else if (a == "--threads") threads = std::atoi(argv[i + 1]);
     else if (a == "--warmup") warmup = std::atoll(argv[i + 1]);
+    else if (a == "--fixed-iterations") fixed_iterations = std::atoi(argv[i + 1]);
   }
   Runtime runtime(1);
-  const Scenario sc = loadScenario(argv[1]);
+  Scenario sc = loadScenario(argv[1]);
+  if (fixed_iterations > 0) {
+    sc.simulation.solver_max_iterations = fixed_iterations;
+    sc.simulation.solver_tolerance = 0;
+  }
   const RunResult base = runOnce(sc, warmup, steps);
   runtime.setThreads(threads);
   const RunResult par = runOnce(sc, warmup, steps);

@@ -35,7 +35,7 @@ def run_setting(xml_text):
     solver = get("solver", "pgs")
     fixed = get("solver_iterations", None)
     tol = 0.0 if fixed is not None else float(get("solver_tolerance", "nan"))
-    cap = int(fixed) if fixed is not None else int(get("solver_max_iterations", "500"))
+    cap = int(fixed) if fixed is not None else int(get("solver_max_iterations", "2000"))
     desc = root.findtext("description", "").strip()
     return desc, solver, tol, cap, int(get("seed", "1"))
 
@@ -116,8 +116,18 @@ def main():
                 dm = abs(ens(groups[kc], "mean")[0] / ens(groups[kf], "mean")[0] - 1)
                 dp = abs(ens(groups[kc], "p99")[0] / ens(groups[kf], "p99")[0] - 1)
                 ok = "meets" if dm < 0.02 and dp < 0.05 else "FAILS"
-                print(f"\n{solver}: tolerance {t_coarse:g} vs {t_fine:g}: mean moves {100*dm:.2f} %, "
-                      f"p99 {100*dp:.2f} % -> {ok} the criterion (< 2 %, < 5 %)")
+                # Chaos: the seed-to-seed scatter. The standard error of the difference of two ensemble means
+                # (relative); a move below about 2 of them cannot be told from the scatter.
+                def rel_se(q):
+                    out = 0.0
+                    for k in (kc, kf):
+                        v = np.array([r[q] for r in groups[k]])
+                        if len(v) > 1:
+                            out += (v.std(ddof=1) / np.sqrt(len(v)) / v.mean()) ** 2
+                    return np.sqrt(out)
+                print(f"\n{solver}: tolerance {t_coarse:g} vs {t_fine:g}: mean moves {100*dm:.2f} % "
+                      f"(seed scatter: standard error {100*rel_se('mean'):.1f} %), p99 {100*dp:.2f} % "
+                      f"(standard error {100*rel_se('p99'):.1f} %) -> {ok} the criterion (< 2 %, < 5 %)")
 
 
 if __name__ == "__main__":

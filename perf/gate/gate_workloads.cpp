@@ -137,7 +137,10 @@ void solve() {
   solver_detail::makeNeighbourContacts(w, contacts, {});
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
-  const SolverSettings settings;   // 10 PGS iterations, the paper's default
+  // The cost of 10 PGS iterations: this stage gates the kernels per iteration. How many iterations error
+  // control takes is a property of the scene (this field of overlapping circles is jammed and needs its cap,
+  // docs/solver.md); the `step` stage runs at the defaults.
+  const SolverSettings settings = SolverSettings::fixedIterations(10);
   solver.solveVelocities(w, contacts, joints, settings, 0.01);
   solver.correctPositions(w, contacts, settings, 0.01);
   Measured m("solve");

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Load convergence of the contact solver (docs/solver.md, "Convergence study"): dp_fullscale, first 60 s, PGS with error control at halving tolerances (0.003 is the default),
+<!-- Load convergence of the contact solver (docs/solver.md, "Convergence study"): dp_fullscale (120 s), PGS with error control at halving tolerances (0.003 is the default),
      each with 3 seeds of <simulation><seed> (crushing and wedge draws) so that chaos is told apart from
      convergence. Run every convergence sweep with tools/solver_convergence.sh OUT_DIR. -->
 <sweep>
@@ -8,6 +8,6 @@
   <parameter path="simulation/solver_tolerance"><values>0.006 0.003 0.0015</values></parameter>
   <parameter path="simulation/seed"><values>1 2 3</values></parameter>
   <combine>grid</combine>
-  <steps>1200</steps>
+  <steps>2400</steps>
   <threads_per_run>1</threads_per_run>
 </sweep>

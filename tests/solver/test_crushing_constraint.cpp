@@ -278,7 +278,11 @@ TEST_CASE("a patch whose normal points from the hull into the ice is discarded a
   CHECK(c.position_correction(0) == 0);
 }
 
-TEST_CASE("unbreakable and small floes and ice-ice contacts are left alone", "[solver][crushing]") {
+TEST_CASE("unbreakable and small floes get a limit-only patch, ice-ice contacts are left alone",
+          "[solver][crushing]") {
+  // Ice transmits at most sigma_c over the contact area whatever its size (docs/crushing.md): every floe at
+  // the hull gets its patch and limit. A floe below the breakable size or not flagged breakable keeps its
+  // split-impulse push-out and its patch never fractures (may_fracture false).
   World w = vesselWorld(makeBoxMesh(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(10, 3, 2)));
   w.floes.append({squareFloe(9.5, 12.5, -1, 2, false),          // not flagged breakable
                   squareFloe(9.5, 11.0, -1, 0.5, true),         // 2.25 m^2 < 20 h^2 = 5 m^2
@@ -291,30 +295,38 @@ TEST_CASE("unbreakable and small floes and ice-ice contacts are left alone", "[s
   CrushingConstraint crushing(w.bodies[0]);
   CrushingPatches out;
   crushing.apply(w, c, out, IceProperties{}, kDt, kSeed, kStep);
-  REQUIRE(out.patches.size() == 1);
-  CHECK(out.patches[0].floe_index == 2);
-  CHECK(out.patches[0].area_m2 == Approx(0.5 * 3.0).epsilon(1e-9));
-  for (std::int64_t i = 0; i < 3; ++i) {
-    CHECK(c.impulse_limit_Ns(i) == kUnlimitedImpulse);
-    CHECK(c.patch_id(i) == -1);
-    CHECK(c.position_correction(i) == 1);
+  REQUIRE(out.patches.size() == 3);   // in ice-handle order: floes 0, 1, 2
+  for (std::int64_t f = 0; f < 3; ++f) CHECK(out.patches[static_cast<std::size_t>(f)].floe_index == f);
+  CHECK_FALSE(out.patches[0].may_fracture);
+  CHECK_FALSE(out.patches[1].may_fracture);
+  CHECK(out.patches[2].may_fracture);
+  CHECK(out.patches[2].area_m2 == Approx(0.5 * 3.0).epsilon(1e-9));
+  // Hull contacts: each on its floe's patch, with that patch's finite limit.
+  const std::int64_t hull_contact[3] = {0, 1, 3};
+  for (int f = 0; f < 3; ++f) {
+    const std::int64_t i = hull_contact[f];
+    CHECK(c.patch_id(i) == f);
+    CHECK(c.impulse_limit_Ns(i) == out.patches[static_cast<std::size_t>(f)].impulse_limit_Ns);
+    CHECK(std::isfinite(c.impulse_limit_Ns(i)));
   }
-  CHECK(c.patch_id(3) == 0);
-  CHECK(c.position_correction(3) == 0);
-  SECTION("with fracture off the size criterion alone picks the floes that crush") {
-    // The field generators flag no floe kFloeBreakable when <breakable> is false; crushing still limits the
-    // loads of the floes above L_breakable h^2 (floe 0 here), never of the small one (floe 1).
+  CHECK(c.position_correction(0) == 1);   // limit only: still pushed out of the hull
+  CHECK(c.position_correction(1) == 1);
+  CHECK(c.position_correction(3) == 0);   // breakable ice against the vessel (Sec. 5.6)
+  // The ice-ice contact is not the crushing constraint's.
+  CHECK(c.impulse_limit_Ns(2) == kUnlimitedImpulse);
+  CHECK(c.patch_id(2) == -1);
+  CHECK(c.position_correction(2) == 1);
+  SECTION("with fracture off the size criterion alone decides which patches are more than a limit") {
+    // The field generators flag no floe kFloeBreakable when <breakable> is false; floe 0 is above
+    // L_breakable h^2 and crushes as breakable ice would, the small floe 1 is limit only.
     IceProperties no_fracture;
     no_fracture.breakable = false;
     CrushingPatches o;
     crushing.apply(w, c, o, no_fracture, kDt, kSeed, kStep);
-    REQUIRE(o.patches.size() == 2);
-    CHECK(o.patches[0].floe_index == 0);
-    CHECK(o.patches[1].floe_index == 2);
-    CHECK(c.patch_id(0) == 0);
-    CHECK(c.impulse_limit_Ns(0) == o.patches[0].impulse_limit_Ns);
-    CHECK(c.impulse_limit_Ns(1) == kUnlimitedImpulse);
-    CHECK(c.patch_id(1) == -1);
+    REQUIRE(o.patches.size() == 3);
+    CHECK(o.patches[0].may_fracture);
+    CHECK_FALSE(o.patches[1].may_fracture);
+    CHECK(c.position_correction(0) == 0);
     CHECK(c.position_correction(1) == 1);
   }
 }

@@ -39,9 +39,11 @@ TEST_CASE("contacts below their limit are not counted as limited", "[solver][lim
   setContacts(contacts, specs);
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
-  const SolverStats stats = solver.solveVelocities(w, contacts, joints, SolverSettings{}, 0.01);
+  SolverSettings converged;
+  converged.tolerance = 1e-8;   // the oracle below is the converged solve, not the default tolerance's
+  const SolverStats stats = solver.solveVelocities(w, contacts, joints, converged, 0.01);
   CHECK(stats.limited_contacts == 0);
-  CHECK(w.floes.velocity_mps(box, 2) == Approx(0).margin(1e-4));   // 10 PGS iterations, 4 coupled rows
+  CHECK(w.floes.velocity_mps(box, 2) == Approx(0).margin(1e-4));   // 4 coupled rows
   double sum = 0;
   for (std::int64_t i = 0; i < contacts.size(); ++i) sum += contacts.impulse_normal_Ns(i);
   CHECK(sum == Approx(0.5 * m).epsilon(1e-4));

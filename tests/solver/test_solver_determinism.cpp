@@ -20,6 +20,7 @@ std::uint64_t runField(int threads, SimulationSettings::VesselConstraints mode,
   SolverSettings settings;
   settings.vessel_constraints = mode;
   settings.method = method;
+  settings.max_iterations = 60;   // error control on, but this jammed field of overlapping circles needs its cap
   const double dt = 0.01;
   for (int step = 0; step < 4; ++step) {
     solver_detail::makeNeighbourContacts(w, contacts, {});

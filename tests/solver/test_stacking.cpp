@@ -17,7 +17,8 @@ TEST_CASE("a stack of three floes on a static surface stays at rest, drift below
   ContactBuffers contacts;
   ContactSolver solver;
   std::vector<PrismaticJoint> joints;
-  const SolverSettings settings;
+  SolverSettings settings;
+  settings.tolerance = 1e-8;   // statics to 1e-3 and a residual of 1e-4 m/s: the converged solve
   const double dt = 0.01;
   SolverStats stats;
   for (int step = 0; step < 1000; ++step) {

@@ -2,7 +2,7 @@
 <!-- A moored cylinder with one spring and one catenary line, and a free-running variant's thrust in
      scenario_free.xml. -->
 <scenario>
-  <simulation><steps>5</steps></simulation>
+  <simulation><steps>5</steps><solver_iterations>15</solver_iterations></simulation>
   <scene>
     <vessel>
       <builtin_hull type="cylinder" radius_m="10" draft_m="8"/>
