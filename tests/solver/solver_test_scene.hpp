@@ -157,6 +157,35 @@ inline void integratePositions(World& w, double dt) {
   }
 }
 
+// A 2 m x 2 m x 0.5 m box resting on the ground, gravity g tilted by theta towards azimuth phi, friction
+// mu_s / mu_k with the ground; runs `duration_s` with `settings`. Result: the box's displacement and velocity.
+struct InclineResult {
+  Eigen::Vector3d displacement_m;
+  Eigen::Vector3d velocity_mps;
+};
+inline InclineResult runIncline(double theta, double phi, double duration_s, double mu_s, double mu_k,
+                                const SolverSettings& settings, double dt = 0.01, double g = 9.81) {
+  World w = makeGroundWorld(g * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                               -std::cos(theta)));
+  w.contact[static_cast<int>(ContactPair::IceBoundary)] = ContactProperties{mu_s, mu_k, 0.0};
+  const std::int64_t box = addBoxFloe(w, {0, 0, 0.25}, 2.0, 2.0, 0.5);
+  const Eigen::Vector3d x0 = load3(w.floes.position_m, box);
+  ContactBuffers contacts;
+  ContactSolver solver;
+  std::vector<PrismaticJoint> joints;
+  const auto steps = static_cast<int>(std::lround(duration_s / dt));
+  for (int s = 0; s < steps; ++s) {
+    applyGravityAndLoads(w, dt);
+    std::vector<ContactSpec> specs;
+    addCornerContacts(w, box, rigidHandle(0), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), specs);
+    setContacts(contacts, specs);
+    solver.solveVelocities(w, contacts, joints, settings, dt);
+    integratePositions(w, dt);
+    solver.correctPositions(w, contacts, settings, dt);
+  }
+  return {load3(w.floes.position_m, box) - x0, load3(w.floes.velocity_mps, box)};
+}
+
 // FNV-1a over the bits of the floe and rigid body state (and the contact impulses).
 inline std::uint64_t stateHash(const World& w, const ContactBuffers& c) {
   std::uint64_t h = 1469598103934665603ull;

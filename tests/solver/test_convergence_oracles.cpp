@@ -85,30 +85,10 @@ ChainResult runChain(const SolverSettings& settings, int steps) {
 
 // ---- Incline at the friction limit: tan(theta) = 0.99 mu_s. Oracle: Coulomb, the box sticks. ----
 double inclineSlip(const SolverSettings& base, double duration_s) {
-  const double mu_s = 0.5, mu_k = 0.3, g = 9.81, dt = 0.01;
-  const double theta = std::atan(0.99 * mu_s);
-  const double phi = kPi / 5;   // off the tangent axes
-  World w = makeGroundWorld(g * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                                -std::cos(theta)));
-  w.contact[static_cast<int>(ContactPair::IceBoundary)] = ContactProperties{mu_s, mu_k, 0.0};
-  const std::int64_t box = addBoxFloe(w, {0, 0, 0.25}, 2.0, 2.0, 0.5);
-  const Eigen::Vector3d x0 = load3(w.floes.position_m, box);
-  ContactBuffers contacts;
-  ContactSolver solver;
-  std::vector<PrismaticJoint> joints;
   SolverSettings settings = base;
   settings.warm_start_factor = 0;   // every step from scratch: the load arrives at once, as on a new contact
-  const auto steps = static_cast<int>(std::lround(duration_s / dt));
-  for (int s = 0; s < steps; ++s) {
-    applyGravityAndLoads(w, dt);
-    std::vector<ContactSpec> specs;
-    addCornerContacts(w, box, rigidHandle(0), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), specs);
-    setContacts(contacts, specs);
-    solver.solveVelocities(w, contacts, joints, settings, dt);
-    integratePositions(w, dt);
-    solver.correctPositions(w, contacts, settings, dt);
-  }
-  return (load3(w.floes.position_m, box) - x0).head<2>().norm();
+  const double mu_s = 0.5, theta = std::atan(0.99 * mu_s), phi = kPi / 5;   // off the tangent axes
+  return runIncline(theta, phi, duration_s, mu_s, 0.3, settings).displacement_m.head<2>().norm();
 }
 
 // ---- Pile under a hull: 10 submerged floes of different thickness pressed up by buoyancy against a flat

@@ -15,34 +15,11 @@ namespace {
 constexpr double kG = 9.81, kMuS = 0.5, kMuK = 0.3, kDt = 0.01;
 constexpr double kPi = 3.14159265358979323846;
 
-struct InclineResult {
-  Eigen::Vector3d displacement_m;
-  Eigen::Vector3d velocity_mps;
-};
-
-// A 2 m x 2 m x 0.5 m box resting on the ground; gravity tilted by theta towards azimuth phi.
+// The friction suite's incline: mu_s 0.5, mu_k 0.3, the default solver settings with the given friction model.
 InclineResult runIncline(double theta, double phi, double duration_s, SimulationSettings::Friction friction) {
-  World w = makeGroundWorld(kG * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                                -std::cos(theta)));
-  w.contact[static_cast<int>(ContactPair::IceBoundary)] = ContactProperties{kMuS, kMuK, 0.0};
-  const std::int64_t box = addBoxFloe(w, {0, 0, 0.25}, 2.0, 2.0, 0.5);
-  const Eigen::Vector3d x0 = load3(w.floes.position_m, box);
-  ContactBuffers contacts;
-  ContactSolver solver;
-  std::vector<PrismaticJoint> joints;
   SolverSettings settings;
   settings.friction = friction;
-  const auto steps = static_cast<int>(std::lround(duration_s / kDt));
-  for (int s = 0; s < steps; ++s) {
-    applyGravityAndLoads(w, kDt);
-    std::vector<ContactSpec> specs;
-    addCornerContacts(w, box, rigidHandle(0), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), specs);
-    setContacts(contacts, specs);
-    solver.solveVelocities(w, contacts, joints, settings, kDt);
-    integratePositions(w, kDt);
-    solver.correctPositions(w, contacts, settings, kDt);
-  }
-  return {load3(w.floes.position_m, box) - x0, load3(w.floes.velocity_mps, box)};
+  return icetank::test::runIncline(theta, phi, duration_s, kMuS, kMuK, settings, kDt, kG);
 }
 
 }  // namespace
