@@ -20,6 +20,7 @@ option(ICETANK_WERROR "Treat warnings as errors" OFF)
 
 include(cmake/IcetankDependencies.cmake)
 include(cmake/IcetankWarnings.cmake)
+include(cmake/IcetankSanitizers.cmake)
 
 # Options every icetank target shares (determinism flags, include root).
 add_library(icetank_options INTERFACE)
@@ -55,4 +56,7 @@ if(ICETANK_BUILD_TESTS)
 endif()
 if(ICETANK_BUILD_PERF)
   add_subdirectory(perf)
+endif()
+if(ICETANK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,13 +1,12 @@
-// icetank check SCENARIO.xml|NAME [--set PATH=VALUE ...]: reads and validates a scenario, loads and checks
-// its meshes and floe file, and prints a one-paragraph summary, or the first error (exit 1).
+// icetank check SCENARIO.xml|NAME [--set PATH=VALUE ...]: reads and validates a scenario, sets the run up as
+// `run` does (meshes, mass, ice field, every validation), short of stepping and writing output, and prints a
+// one-paragraph summary, or the first error (exit 1).
 #include "apps/commands.hpp"
-#include "io/floe_file.hpp"
 #include "io/input_error.hpp"
-#include "io/obj_mesh.hpp"
 #include "io/scenario_reader.hpp"
-#include "kernels/mass_properties.hpp"
+#include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene_builder.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -46,44 +45,33 @@ const char* fieldName(IceFieldSpec::Kind k) {
   return "?";
 }
 
-// The vessel's hull, loaded and checked as the run would: a summary phrase.
-std::string checkVessel(const Scenario& sc) {
+// The vessel as the set-up built it: a summary phrase.
+std::string describeVessel(const Scenario& sc, const World& w, const SceneInfo& info) {
   const VesselSpec& v = sc.scene.vessel;
-  if (!v.present) return "none";
+  if (!v.present || w.vessel < 0) return "none";
+  const RigidBody& b = w.bodies[static_cast<std::size_t>(w.vessel)];
   std::ostringstream s;
   s.precision(6);
-  if (!v.builtin_hull.empty()) {
-    const HullMeshes h = makeHullByName(v.builtin_hull, v.builtin_parameters, sc.source_path);
-    s << "built-in " << v.builtin_hull << " (" << h.description << "; " << h.collision.size()
-      << " collision pieces, scale " << v.scale << ")";
-    return s.str();
-  }
-  const TriangleMesh fluid = loadFluidMesh(v.fluid_mesh_path, v.scale);
-  const auto pieces = loadCollisionPieces(v.collision_mesh_path, v.scale);
-  const MeshMassProperties m = computeMassProperties(fluid, 1.0);
-  s << v.fluid_mesh_path << " (" << fluid.triangles.size() << " triangles, volume " << m.volume_m3 << " m^3), "
-    << pieces.size() << " collision pieces from " << v.collision_mesh_path;
-  if (v.mass_kg > 0) s << ", mass " << v.mass_kg << " kg";
+  if (!v.builtin_hull.empty())
+    s << "built-in " << v.builtin_hull << " (" << b.collision_pieces.size() << " collision pieces, scale " << v.scale
+      << ")";
+  else
+    s << v.fluid_mesh_path << " (" << (b.fluid_mesh ? b.fluid_mesh->triangles.size() : 0) << " triangles, volume "
+      << b.fluid_mesh_volume_m3 << " m^3), " << b.collision_pieces.size() << " collision pieces from "
+      << v.collision_mesh_path;
+  s << ", mass " << info.vessel_mass_kg << " kg";
   return s.str();
 }
 
-std::string checkField(const Scenario& sc) {
+std::string describeField(const Scenario& sc, const SceneInfo& info) {
   const IceFieldSpec& f = sc.scene.ice_field;
   std::ostringstream s;
   s.precision(6);
   s << fieldName(f.kind);
-  if (f.kind == IceFieldSpec::Kind::File) {
-    FloeFileDefaults d;
-    d.thickness_m = sc.scene.ice.thickness_m.value;
-    d.density_kgpm3 = sc.scene.ice.density_kgpm3;
-    d.sigma_f_Pa = sc.scene.ice.flexural_strength_Pa.value;
-    d.sigma_c_Pa = sc.scene.ice.compressive_strength_Pa.value;
-    d.water_density_kgpm3 = sc.scene.fluid.density_kgpm3;
-    s << " (" << readFloeFile(f.floe_file_path, d).size() << " floes in " << f.floe_file_path << ")";
-  } else if (f.kind != IceFieldSpec::Kind::None) {
+  if (f.kind == IceFieldSpec::Kind::File) s << " (" << f.floe_file_path << ")";
+  else if (f.kind != IceFieldSpec::Kind::None)
     s << " in [" << f.x_min_m << ", " << f.x_max_m << "] x [" << f.y_min_m << ", " << f.y_max_m << "] m";
-    if (f.kind != IceFieldSpec::Kind::Level) s << ", concentration " << f.concentration;
-  }
+  if (!info.field_summary.empty()) s << ": " << info.field_summary;
   return s.str();
 }
 
@@ -121,18 +109,23 @@ int checkCommand(const Args& args) {
     const BuiltinScenario* builtin = findBuiltinScenario(input);
     const Scenario sc = builtin ? readScenarioText(builtin->xml, "builtin:" + input, ".", overrides)
                                 : readScenarioFile(input, overrides);
+    // The set-up of a run, short of stepping: every check `run` makes before its first step is made here by
+    // the same code (buildWorld: meshes, mass, ice field and its validation, floes against the vessel).
+    Runtime runtime(sc.simulation.threads);   // the world's buffers are Kokkos views (destroyed first)
+    SceneInfo info;
+    const World world = buildWorld(sc, info);
     const SimulationSettings& sim = sc.simulation;
     std::ostringstream s;
     s.precision(6);
     s << "ok: " << sc.source_path << ": " << sim.steps << " steps, dt " << sim.time_step_s << " s ("
       << static_cast<double>(sim.steps) * sim.time_step_s << " s simulated)\n";
-    s << "  vessel: " << checkVessel(sc) << "\n";
+    s << "  vessel: " << describeVessel(sc, world, info) << "\n";
     s << "  type: " << typeName(sc.scene.type.kind);
     if (sc.scene.type.kind == SimulationType::Kind::Towing) s << " at " << sc.scene.type.towing.speed_mps << " m/s";
     if (sc.scene.type.kind == SimulationType::Kind::Moored) s << " on " << sc.scene.type.mooring.size() << " lines";
     s << "\n  tank: " << sc.scene.tank.length_m << " x " << sc.scene.tank.width_m << " x " << sc.scene.tank.depth_m
       << " m" << (sc.scene.tank.walls ? "" : " (no walls)") << "\n";
-    s << "  field: " << checkField(sc) << "\n";
+    s << "  field: " << describeField(sc, info) << "\n";
     s << "  output: " << sc.output.directory << "\n";
     std::cout << s.str();
     return 0;

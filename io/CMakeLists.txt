@@ -1,6 +1,7 @@
 # io/: scenario XML and OBJ meshes in; CSV, HDF5 and XDMF out. Each concept appends its sources below.
 add_library(icetank_io STATIC
   input_error.cpp
+  input_file.cpp
 )
 target_link_libraries(icetank_io PUBLIC icetank_kernels pugixml::pugixml tinyobjloader::tinyobjloader icetank_hdf5
                       PRIVATE icetank_warnings)
@@ -11,6 +12,7 @@ target_link_libraries(icetank_io PRIVATE CGAL::CGAL)
 target_sources(icetank_io PRIVATE csv_writer.cpp hdf5_file.cpp result_writer.cpp result_reader.cpp xdmf_writer.cpp
                                   png_writer.cpp top_view_render.cpp)
 target_link_libraries(icetank_io PRIVATE ZLIB::ZLIB CGAL::CGAL)
-target_sources(icetank_io PRIVATE obj_mesh.cpp mesh_checks.cpp detail/obj_reader.cpp detail/convex_piece.cpp)
+target_sources(icetank_io PRIVATE obj_mesh.cpp mesh_checks.cpp detail/obj_reader.cpp detail/convex_piece.cpp
+               detail/obj_numbers.cpp)
 target_sources(icetank_io PRIVATE scenario_reader.cpp detail/xml_element.cpp detail/scenario_sections.cpp
                detail/scene_section.cpp detail/scenario_validation.cpp)

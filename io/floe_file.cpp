@@ -3,6 +3,7 @@
 
 #include "io/detail/text_number.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "kernels/geometry/polygon.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <iterator>
 #include <list>
+#include <new>
 #include <sstream>
 #include <string_view>
 
@@ -74,6 +76,18 @@ std::string printable(std::string_view token) {
   return s;
 }
 
+// A token that was meant as a number ("1,9", "5abc", "0x10", "nan", "-inf"), not as a keyword.
+bool looksNumeric(std::string_view token) {
+  const char c = token[0];
+  const auto lower = [](std::string_view t) {
+    std::string s(t);
+    for (char& ch : s) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    return s;
+  };
+  const std::string l = lower(token[0] == '+' || token[0] == '-' ? token.substr(1) : token);
+  return (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || l == "nan" || l == "inf" || l == "infinity";
+}
+
 // Splits a simple counter-clockwise polygon into convex pieces. Hertel-Mehlhorn (CGAL's approximate
 // partition) gives at most four times the optimal number of pieces in linear time; the optimal partition
 // (Greene's O(n^4) dynamic programme) is not worth it for outlines of a few dozen vertices.
@@ -112,6 +126,10 @@ class LineParser {
     while (i < tokens.size()) {
       const Keyword* k = findKeyword(tokens[i]);
       if (!k) {
+        if (looksNumeric(tokens[i]))
+          fail("'" + printable(tokens[i]) + "' is not a finite decimal number (no nan, inf, hexadecimal, trailing "
+               "text, or magnitude outside 2.2e-308..1.8e308); expected " +
+               (seen.empty() ? std::string("outline coordinates x y [m]") : "the values of keyword " + std::string(seen.back())));
         if (coords.empty() && seen.empty())
           fail("'" + printable(tokens[i]) + "' is not a number: a floe line starts with the outline as x y pairs [m]");
         fail("'" + printable(tokens[i]) + "' is neither a number nor a keyword; expected one of " + keywordList());
@@ -211,7 +229,8 @@ std::string formatNumber(double v) {
 }  // namespace
 
 std::vector<FloeSpec> readFloeText(const std::string& text, const std::string& source_name,
-                                   const FloeFileDefaults& defaults) {
+                                   const FloeFileDefaults& defaults, std::vector<std::uint32_t>* lines) {
+  if (lines) lines->clear();
   std::vector<FloeSpec> floes;
   std::size_t line_no = 0, begin = 0;
   const std::string_view all(text);
@@ -226,18 +245,21 @@ std::vector<FloeSpec> readFloeText(const std::string& text, const std::string& s
     const auto tokens = splitBlanks(line);
     if (tokens.empty()) continue;
     floes.push_back(LineParser(source_name, line_no, defaults).parse(tokens));
+    if (lines) lines->push_back(static_cast<std::uint32_t>(line_no));
   }
   if (floes.empty())
     throw InputError(source_name, "", "the floe file lists no floes; expected one line per floe with its outline");
   return floes;
 }
 
-std::vector<FloeSpec> readFloeFile(const std::string& path, const FloeFileDefaults& defaults) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the floe file; expected a readable text file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return readFloeText(ss.str(), path, defaults);
+std::vector<FloeSpec> readFloeFile(const std::string& path, const FloeFileDefaults& defaults,
+                                   std::vector<std::uint32_t>* lines) {
+  const std::string text = readInputFile(path, "floe file", kMaxFloeFileBytes);
+  try {
+    return readFloeText(text, path, defaults, lines);
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "the floes of the file do not fit in memory; expected fewer floes");
+  }
 }
 
 std::string floeFileText(const std::vector<FloeSpec>& floes) {

@@ -28,13 +28,16 @@ struct FloeFileDefaults {
   std::uint16_t material = 0;           // index into World::ice_materials for every floe of the file
 };
 
-// Reads a floe file. Throws InputError naming the file and line (wrong value count, non-numeric value,
-// unknown keyword, < 3 vertices, zero-area or self-intersecting outline, non-positive thickness, ...).
-std::vector<FloeSpec> readFloeFile(const std::string& path, const FloeFileDefaults& defaults);
+// Reads a floe file (a regular file of at most kMaxFloeFileBytes, io/input_file.hpp). Throws InputError
+// naming the file and line (wrong value count, non-numeric value, unknown keyword, < 3 vertices, zero-area or
+// self-intersecting outline, non-positive thickness, ...). `lines`, when given, receives each floe's 1-based
+// line, so that later checks (tank, overlap, vessel: scenarios/icefield/floe_list_validation.hpp) can name it.
+std::vector<FloeSpec> readFloeFile(const std::string& path, const FloeFileDefaults& defaults,
+                                   std::vector<std::uint32_t>* lines = nullptr);
 
 // The same parser over text already in memory; `source_name` is used in error messages.
 std::vector<FloeSpec> readFloeText(const std::string& text, const std::string& source_name,
-                                   const FloeFileDefaults& defaults);
+                                   const FloeFileDefaults& defaults, std::vector<std::uint32_t>* lines = nullptr);
 
 // Writes floes in the format readFloeFile reads, every value explicit and with 17 significant digits, so
 // that reading the file back gives the same outlines and values bit for bit. Throws InputError if the

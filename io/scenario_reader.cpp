@@ -5,6 +5,7 @@
 #include "io/detail/scenario_sections.hpp"
 #include "io/detail/xml_element.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 #include <pugixml.hpp>
 
@@ -103,12 +104,9 @@ Scenario readScenarioText(const std::string& xml, const std::string& source_name
 }
 
 Scenario readScenarioFile(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the scenario file; expected a readable XML file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readInputFile(path, "scenario file", kMaxScenarioFileBytes);
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return readScenarioText(ss.str(), path, base.empty() ? "." : base, overrides);
+  return readScenarioText(text, path, base.empty() ? "." : base, overrides);
 }
 
 }  // namespace icetank

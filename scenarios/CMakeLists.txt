@@ -33,7 +33,7 @@ target_sources(icetank_scenarios PRIVATE
   icefield/convex_polygon.cpp icefield/spatial_grid.cpp icefield/candidate_polygon.cpp
   icefield/property_distributions.cpp icefield/size_distribution.cpp icefield/level_ice.cpp
   icefield/random_field.cpp icefield/grid_field.cpp icefield/size_distributed_field.cpp icefield/dense_field.cpp
-  icefield/spatial_order.cpp)
+  icefield/spatial_order.cpp icefield/floe_rules.cpp icefield/floe_list_validation.cpp)
 # Benchmark scenes (perf/ drivers and collision tests): its own small target so that users of these scenes
 # need not build the whole scenario library; icetank_scenarios re-exports it.
 add_library(icetank_bench_scenes STATIC bench_scenes.cpp)

@@ -8,6 +8,7 @@
 #include "kernels/mass_properties.hpp"
 #include "kernels/math/orientation.hpp"
 #include "scenarios/hulls.hpp"
+#include "scenarios/icefield/floe_list_validation.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 
 #include <cmath>
@@ -23,7 +24,13 @@ namespace {
 HullMeshes builtinHull(const VesselSpec& v, const std::string& file) {
   std::vector<std::pair<std::string, double>> params = v.builtin_parameters;
   for (auto& [k, val] : params)
-    if (k.size() > 2 && k.compare(k.size() - 2, 2, "_m") == 0) val *= v.scale;
+    if (k.size() > 2 && k.compare(k.size() - 2, 2, "_m") == 0) {
+      val *= v.scale;
+      if (!std::isfinite(val) || std::abs(val) > 1e9)
+        throw InputError(file, "/scenario/scene/vessel/scale",
+                         "scale " + std::to_string(v.scale) + " makes the hull's " + k + " " + std::to_string(val) +
+                             " m; expected a scale that keeps the hull within 1e9 m");
+    }
   return makeHullByName(v.builtin_hull, params, file);
 }
 
@@ -54,6 +61,12 @@ RigidBody makeVessel(const Scenario& sc, const Environment& env, SceneInfo& info
     fluid = loadFluidMesh(v.fluid_mesh_path, v.scale);
     pieces = loadCollisionPieces(v.collision_mesh_path, v.scale);
   }
+  // A scale that overflows the hull (1e308) makes every load infinite; say which value to change.
+  for (const auto& p : fluid.vertices_m)
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 1e9)
+      throw InputError(sc.source_path, "/scenario/scene/vessel/scale",
+                       "the scaled hull reaches " + std::to_string(p.cwiseAbs().maxCoeff()) +
+                           " m from its origin; expected a scale that keeps the hull within 1e9 m");
   MeshMassProperties mp = computeMassProperties(fluid, 1.0);
 
   // Mass: as given, or the displacement of the mesh at the initial pose (the vessel floats as placed).
@@ -187,6 +200,11 @@ World buildWorld(const Scenario& sc, SceneInfo& info) {
 
   if (s.ice_field.kind != IceFieldSpec::Kind::None) {
     IceFieldResult field = generateIceField(s.ice_field, s.ice, s.fluid, s.tank, sc.source_path);
+    // Listed floes may sit inside the hull; the vessel pose is known only here (generators keep clear of it
+    // or the scenario places the vessel in open water by design).
+    if (s.ice_field.kind == IceFieldSpec::Kind::File && w.vessel >= 0)
+      icefield::validateFloesClearOfVessel(field.floes, {s.ice_field.floe_file_path, field.floe_file_lines},
+                                           w.bodies[static_cast<std::size_t>(w.vessel)]);
     for (FloeSpec& f : field.floes) {
       if (f.velocity_mps.isZero()) f.velocity_mps = s.fluid.ice_initial_velocity_mps;
     }

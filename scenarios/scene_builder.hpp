@@ -20,6 +20,8 @@ struct SceneInfo {
 
 // Creates the world: environment, contact table, materials, tank walls, vessel (and carriage for towing),
 // ice field. Throws InputError for inconsistent input found while building (e.g. a vessel that sinks).
+// This is the one validation pass of a run's set-up: Simulation and `icetank check` both call it, so that
+// check refuses exactly what run refuses before its first step.
 World buildWorld(const Scenario& scenario, SceneInfo& info);
 
 }  // namespace icetank

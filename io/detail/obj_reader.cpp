@@ -1,7 +1,9 @@
 // OBJ reading on top of tinyobjloader (io/detail/obj_reader.hpp).
 #include "io/detail/obj_reader.hpp"
 
+#include "io/detail/obj_numbers.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 #include <tiny_obj_loader.h>
 
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <new>
 #include <sstream>
 
 namespace icetank::detail {
@@ -76,21 +79,22 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 ObjTriangles readObjTriangles(const std::string& path, double scale) {
   if (!(scale > 0) || !std::isfinite(scale))
     throw InputError(path, "scale", "scale lambda = " + std::to_string(scale) + "; expected a finite value > 0");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the mesh file; expected a readable Wavefront OBJ file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = readInputFile(path, "mesh file", kMaxMeshFileBytes);
   if (text.empty()) throw InputError(path, "", "the mesh file is empty; expected a Wavefront OBJ file");
   if (looksBinary(text))
     throw InputError(path, "", "the file holds binary data; expected a Wavefront OBJ text file (v/f lines)");
+  checkObjNumbers(text, path);
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;   // we triangulate, to keep each triangle's OBJ face number
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text, "", config))
-    throw InputError(path, "", "not a valid OBJ file: " + firstLine(reader.Error()));
+  try {
+    if (!reader.ParseFromString(text, "", config))
+      throw InputError(path, "", "not a valid OBJ file: " + firstLine(reader.Error()));
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "the mesh does not fit in memory; expected a smaller mesh");
+  }
 
   ObjTriangles out;
   const auto& v = reader.GetAttrib().vertices;

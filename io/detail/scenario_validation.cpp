@@ -3,6 +3,7 @@
 #include "io/input_error.hpp"
 #include "io/scenario_reader.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace icetank {
@@ -39,6 +40,11 @@ void validateVessel(const Scenario& sc, const std::string& file) {
     throw InputError(file, p + "/initial_position_m",
                      "(" + num(x.x()) + ", " + num(x.y()) + ") is outside the tank; expected 0 <= x <= " +
                          num(t.length_m) + " and |y| <= " + num(t.width_m / 2));
+  // A vessel more than a tank depth above or below the water is a typo (and 1e308 overflows every load).
+  if (!(std::abs(x.z()) <= t.depth_m))
+    throw InputError(file, p + "/initial_position_m@z",
+                     num(x.z()) + " m is more than the tank depth " + num(t.depth_m) +
+                         " m from the water surface; expected |z| <= " + num(t.depth_m));
 }
 
 void validateType(const Scenario& sc, const std::string& file) {

@@ -28,6 +28,8 @@ bool parseFiniteDouble(std::string_view text, double& value) {
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return false;
+  // from_chars reports out of range only for a result of exactly 0; a subnormal result is an underflow too.
+  if (v != 0 && std::fpclassify(v) == FP_SUBNORMAL) return false;
   value = v;
   return true;
 }

@@ -6,6 +6,7 @@
 
 #include "io/input_error.hpp"
 #include "scenarios/icefield/candidate_polygon.hpp"
+#include "scenarios/icefield/floe_rules.hpp"
 #include "scenarios/icefield/size_distribution.hpp"
 
 #include <cmath>
@@ -52,11 +53,12 @@ void validateIceField(const IceFieldSpec& s, const IceProperties& ice, const Flu
   if (s.kind == IceFieldSpec::Kind::None) return;
 
   // Ice and water (every kind makes ice).
-  c.require(ice.density_kgpm3 > 0 && fluid.density_kgpm3 > 0 && ice.density_kgpm3 < fluid.density_kgpm3,
-            kIce + "density_kgpm3",
-            "ice density " + c.str(ice.density_kgpm3) + " kg/m^3 must be positive and below the water density " +
-                c.str(fluid.density_kgpm3) + " kg/m^3, or the ice would not float");
+  // The per-floe rules are those a floe file obeys too (floe_rules.hpp).
+  const std::string density_problem = icefield::iceDensityProblem(ice.density_kgpm3, fluid.density_kgpm3);
+  c.require(density_problem.empty(), kIce + "density_kgpm3", density_problem);
   c.distribution(ice.thickness_m, kIce + "thickness_m");
+  const std::string thickness_problem = icefield::thicknessProblem(ice.thickness_m.value, tank);
+  c.require(thickness_problem.empty(), kIce + "thickness_m", thickness_problem);
   c.distribution(ice.flexural_strength_Pa, kIce + "flexural_strength_Pa");
   c.distribution(ice.compressive_strength_Pa, kIce + "compressive_strength_Pa");
   c.require(ice.breakable_length_ratio >= 0, kIce + "breakable_length_ratio",
@@ -91,7 +93,9 @@ void validateIceField(const IceFieldSpec& s, const IceProperties& ice, const Flu
 
   c.require(s.concentration > 0 && s.concentration <= 1, kField + "concentration",
             "concentration " + c.str(s.concentration) + " must be in (0, 1]");
-  c.require(s.d_min_m > 0, kField + "d_min_m", "d_min_m " + c.str(s.d_min_m) + " must be positive");
+  c.require(s.d_min_m >= kMinFloeSize_m, kField + "d_min_m",
+            "d_min_m " + c.str(s.d_min_m) + " m must be at least " + c.str(kMinFloeSize_m) +
+                " m (docs/scenario.md, Input limits)");
   c.require(s.d_max_m >= s.d_min_m, kField + "d_min_m",
             "d_min_m " + c.str(s.d_min_m) + " must not exceed d_max_m " + c.str(s.d_max_m));
   c.require(s.d_lim >= 1, kField + "d_lim", "d_lim " + c.str(s.d_lim) + " (largest side ratio) must be >= 1");
@@ -102,13 +106,24 @@ void validateIceField(const IceFieldSpec& s, const IceProperties& ice, const Flu
             "t " + c.str(s.t_m) + " is a spacing on the unit square of Fig. 13 and must be in [0, 0.5)");
   c.require(s.margin_b_m >= 0, kField + "margin_b_m", "margin b must be >= 0");
 
-  if (s.kind == IceFieldSpec::Kind::Random || s.kind == IceFieldSpec::Kind::SizeDistributed) {
-    c.require(s.n_fails >= 1, kField + "n_fails", "n_fails " + c.str(s.n_fails) + " must be >= 1");
-  }
+  // Upper bounds: a generation that cannot reach its target does all of this work (docs/scenario.md).
+  const auto count = [&](std::int64_t v, std::int64_t lo, std::int64_t hi, const char* name) {
+    c.require(v >= lo && v <= hi, kField + name,
+              std::string(name) + " " + c.str(v) + " must be in [" + c.str(lo) + ", " + c.str(hi) +
+                  "] (docs/scenario.md, Input limits: the bound keeps a generation that cannot reach its target "
+                  "finite)");
+  };
+  if (s.kind == IceFieldSpec::Kind::Random || s.kind == IceFieldSpec::Kind::SizeDistributed)
+    count(s.n_fails, 1, kMaxFailedPlacements, "n_fails");
   if (s.kind == IceFieldSpec::Kind::Random) {
-    c.require(s.n_size >= 1, kField + "n_size", "n_size " + c.str(s.n_size) + " must be >= 1");
-    c.require(s.n_expand >= 0, kField + "n_expand", "n_expand must be >= 0");
-    c.require(s.n_trials >= 0, kField + "n_trials", "n_trials must be >= 0");
+    count(s.n_size, 1, kMaxSizeClasses, "n_size");
+    count(s.n_expand, 0, kMaxExpandSteps, "n_expand");
+    count(s.n_trials, 0, kMaxTrials, "n_trials");
+    const double work = static_cast<double>(s.n_size) * static_cast<double>(s.n_fails) *
+                        static_cast<double>(s.n_trials + 1) * static_cast<double>(s.n_expand + 1);
+    c.require(work <= kMaxPlacementWork, kField + "n_fails",
+              "n_size * n_fails * (n_trials + 1) * (n_expand + 1) = " + c.str(work) + " candidate expansions exceed " +
+                  c.str(kMaxPlacementWork) + " (docs/scenario.md, Input limits); lower n_fails or n_trials");
     c.require(s.j_pos >= 0, kField + "j_pos", "j_pos must be >= 0");
     c.require(s.j_rot >= 0, kField + "j_rot", "j_rot must be >= 0");
   }

@@ -4,6 +4,7 @@
 #include "scenarios/icefield/ice_field.hpp"
 
 #include "io/floe_file.hpp"
+#include "scenarios/icefield/floe_list_validation.hpp"
 #include "kernels/parallel.hpp"
 #include "scenarios/icefield/generators.hpp"
 #include "scenarios/icefield/property_distributions.hpp"
@@ -40,7 +41,8 @@ std::vector<FloeSpec> makeFloes(const icefield::FlatPolygons& polygons, const Ic
 }
 
 std::vector<FloeSpec> readFileField(const IceFieldSpec& spec, const IceProperties& ice,
-                                    const FluidProperties& fluid) {
+                                    const FluidProperties& fluid, const TankSpec& tank,
+                                    std::vector<std::uint32_t>& lines) {
   FloeFileDefaults defaults;
   defaults.thickness_m = ice.thickness_m.value;
   defaults.density_kgpm3 = ice.density_kgpm3;
@@ -49,7 +51,9 @@ std::vector<FloeSpec> readFileField(const IceFieldSpec& spec, const IcePropertie
   defaults.water_density_kgpm3 = fluid.density_kgpm3;
   defaults.breakable_length_ratio = ice.breakable ? ice.breakable_length_ratio : 0.0;
   // The scenario reader has already resolved the path against the scenario's folder (docs/scenario.md).
-  std::vector<FloeSpec> floes = readFloeFile(spec.floe_file_path, defaults);
+  std::vector<FloeSpec> floes = readFloeFile(spec.floe_file_path, defaults, &lines);
+  // A listed floe gets the checks the generators guarantee by construction (floe_list_validation.hpp).
+  icefield::validateListedFloes(floes, {spec.floe_file_path, lines}, tank, fluid.density_kgpm3);
   for (FloeSpec& f : floes)
     if (f.velocity_mps.isZero()) f.velocity_mps = fluid.ice_initial_velocity_mps;
   return floes;
@@ -75,7 +79,7 @@ IceFieldResult generateIceField(const IceFieldSpec& spec, const IceProperties& i
     case IceFieldSpec::Kind::SizeDistributed: generated = icefield::generateSizeDistributedField(spec); break;
     case IceFieldSpec::Kind::Dense: generated = icefield::generateDenseField(spec); break;
     case IceFieldSpec::Kind::File:
-      result.floes = readFileField(spec, ice, fluid);
+      result.floes = readFileField(spec, ice, fluid, tank, result.floe_file_lines);
       broken = false;
       break;
   }

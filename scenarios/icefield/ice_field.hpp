@@ -46,12 +46,25 @@ struct IceFieldResult {
   // Per generated floe: size in its own frame (paper: length and width of the bounding rectangle, Sec. 4.3.2;
   // sqrt(area) twice for the size-distributed and dense fields) [m]. Empty for level and file fields.
   std::vector<Eigen::Vector2d> nominal_size_m;
+  // File fields: per floe its 1-based line in the floe file (for the vessel check of the scene builder).
+  std::vector<std::uint32_t> floe_file_lines;
 };
 
 // Generates the field. Throws InputError (element paths under /scenario/scene/ice_field, /scenario/scene/ice)
 // for parameters no generator can use; `source_file` names the scenario file in the message.
 IceFieldResult generateIceField(const IceFieldSpec& spec, const IceProperties& ice, const FluidProperties& fluid,
                                 const TankSpec& tank, const std::string& source_file = "");
+
+// Upper bounds of the generator counts: each bounds the work of a generation that cannot reach its target
+// (docs/scenario.md, "Input limits"). kMaxPlacementWork bounds their product, the number of candidate
+// expansions the random field may try: n_size * n_fails * (n_trials + 1) * (n_expand + 1).
+inline constexpr std::int64_t kMaxSizeClasses = 1000;        // n_size
+inline constexpr std::int64_t kMaxFailedPlacements = 1000000;  // n_fails
+inline constexpr std::int64_t kMaxExpandSteps = 64;          // n_expand: each step halves the size gap
+inline constexpr std::int64_t kMaxTrials = 10000;            // n_trials
+inline constexpr double kMaxPlacementWork = 2e9;             // ~ 30 min at ~1 us per expansion
+// Smallest floe size [m]: below a millimetre floes are no longer rigid bodies of an ice tank.
+inline constexpr double kMinFloeSize_m = 1e-3;
 
 // Checks the spec and properties against what the selected generator needs (field_validation.cpp).
 void validateIceField(const IceFieldSpec& spec, const IceProperties& ice, const FluidProperties& fluid,

@@ -2,7 +2,9 @@
 // and attributes (typos), and checks value lists and ranges before anything is expanded.
 #include "scenarios/sweep/sweep_description.hpp"
 
+#include "io/detail/text_number.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "scenarios/builtin.hpp"
 
 #include <pugixml.hpp>
@@ -154,16 +156,8 @@ SweepParameter readParameter(const pugi::xml_node& node, const std::string& file
 }  // namespace
 
 bool parseSweepNumber(const std::string& text, double* value) {
-  const std::size_t b = text.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return false;
-  const std::size_t e = text.find_last_not_of(" \t\r\n");
-  const std::string t = text.substr(b, e - b + 1);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return false;
-  *value = v;
-  return true;
+  // The readers' one number parser: strtod would take hexadecimal, follow the C locale and keep subnormals.
+  return detail::parseFiniteDouble(text, *value);
 }
 
 std::string formatSweepNumber(double value) {
@@ -275,12 +269,9 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
 }
 
 SweepDescription readSweepFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the sweep file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readInputFile(path, "sweep file", kMaxScenarioFileBytes);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return readSweepText(ss.str(), path, dir.empty() ? "." : dir);
+  return readSweepText(text, path, dir.empty() ? "." : dir);
 }
 
 }  // namespace icetank

@@ -12,3 +12,8 @@ set_tests_properties(test_sweep_cli PROPERTIES TIMEOUT 300)
 add_test(NAME viewer.headless_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:icetank> ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.headless_chromium PROPERTIES TIMEOUT 600)
+
+# `icetank check` refuses what `run` refuses (issue 15): mutated built-in scenario through --set.
+add_test(NAME check_cli.refuses_what_run_refuses
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.sh $<TARGET_FILE:icetank>)
+set_tests_properties(check_cli.refuses_what_run_refuses PROPERTIES TIMEOUT 300)

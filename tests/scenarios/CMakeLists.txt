@@ -16,3 +16,7 @@ icetank_add_test_suite(test_sweep_plan SOURCES test_sweep_plan.cpp LIBS icetank_
 icetank_add_test_suite(test_simulation_types SOURCES test_simulation_types.cpp LIBS icetank_library)
 # Crushing end to end (issue 5): vertical wall vs sloping wall, contact vs paper area model.
 icetank_add_test_suite(test_crushing_end_to_end SOURCES test_crushing_end_to_end.cpp LIBS icetank_library)
+# Floe files get the generated fields' checks (issue 15): values, tank, overlap (brute-force oracle), vessel.
+icetank_add_test_suite(test_floe_list_validation SOURCES test_floe_list_validation.cpp LIBS icetank_scenarios)
+# `icetank check` refuses what `run` refuses (issue 15): one set-up pass, mutated inputs.
+icetank_add_test_suite(test_check_matches_run SOURCES test_check_matches_run.cpp LIBS icetank_library)

@@ -37,7 +37,7 @@ const std::string F = "/scenario/scene/ice_field/";
 TEST_CASE("a valid spec passes and every kind of bad field parameter names its element", "[scenarios][icefield]") {
   CHECK_NOTHROW(validateIceField(valid(), IceProperties{}, FluidProperties{}, TankSpec{}));
   expectError([](IceFieldSpec& s, IceProperties&) { s.d_min_m = 0.6; s.d_max_m = 0.5; }, F + "d_min_m", "must not exceed d_max_m");
-  expectError([](IceFieldSpec& s, IceProperties&) { s.d_min_m = 0; }, F + "d_min_m", "positive");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.d_min_m = 0; }, F + "d_min_m", "at least 0.001");
   expectError([](IceFieldSpec& s, IceProperties&) { s.concentration = 0; }, F + "concentration", "(0, 1]");
   expectError([](IceFieldSpec& s, IceProperties&) { s.concentration = 1.2; }, F + "concentration", "(0, 1]");
   expectError([](IceFieldSpec& s, IceProperties&) { s.x_max_m = 120; }, F + "x_max_m", "inside the tank");
@@ -48,10 +48,11 @@ TEST_CASE("a valid spec passes and every kind of bad field parameter names its e
   expectError([](IceFieldSpec& s, IceProperties&) { s.n_ver = 100; }, F + "n_ver", "[3, 64]");
   expectError([](IceFieldSpec& s, IceProperties&) { s.t_m = 0.5; }, F + "t_m", "[0, 0.5)");
   expectError([](IceFieldSpec& s, IceProperties&) { s.d_lim = 0.5; }, F + "d_lim", ">= 1");
-  expectError([](IceFieldSpec& s, IceProperties&) { s.n_fails = 0; }, F + "n_fails", ">= 1");
-  expectError([](IceFieldSpec& s, IceProperties&) { s.n_size = 0; }, F + "n_size", ">= 1");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_fails = 0; }, F + "n_fails", "[1, 1000000]");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_size = 0; }, F + "n_size", "[1, 1000]");
   expectError([](IceFieldSpec& s, IceProperties&) { s.kind = IceFieldSpec::Kind::Grid; s.grid_jitter = 2; }, F + "grid_jitter", "[0, 0.5)");
-  expectError([](IceFieldSpec& s, IceProperties&) { s.d_min_m = 1e-5; }, F + "d_min_m", "check the units");
+  expectError([](IceFieldSpec& s, IceProperties&) {
+    s.x_min_m = 0; s.x_max_m = 100; s.y_min_m = -10; s.y_max_m = 10; s.d_min_m = 0.002; }, F + "d_min_m", "check the units");
   expectError([](IceFieldSpec& s, IceProperties&) {
     s.kind = IceFieldSpec::Kind::Dense; s.size_law = IceFieldSpec::SizeLaw::LogNormal; s.size_median_m = 0; },
     F + "size_median_m", "lognormal");
@@ -75,4 +76,23 @@ TEST_CASE("generateIceField validates before it generates and an empty kind make
   const IceFieldResult r = generateIceField(s, IceProperties{}, FluidProperties{}, TankSpec{});
   CHECK(r.floes.empty());
   CHECK(r.level_ice.empty());
+}
+
+TEST_CASE("generator counts of 1e9 are refused with their bound, so a generation always ends", "[scenarios][icefield]") {
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_fails = 1000000000; }, F + "n_fails", "[1, 1000000]");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_size = 1000000000; }, F + "n_size", "[1, 1000]");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_expand = 1000000000; }, F + "n_expand", "[0, 64]");
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_trials = 1000000000; }, F + "n_trials", "[0, 10000]");
+  // Each count within its bound, the product of the work beyond kMaxPlacementWork.
+  expectError([](IceFieldSpec& s, IceProperties&) { s.n_fails = 1000000; s.n_trials = 10000; }, F + "n_fails",
+              "candidate expansions");
+  expectError([](IceFieldSpec& s, IceProperties&) {
+    s.kind = IceFieldSpec::Kind::SizeDistributed; s.n_fails = 2000000; }, F + "n_fails", "[1, 1000000]");
+}
+
+TEST_CASE("ice thicker than the tank is deep, or as dense as the water, is refused", "[scenarios][icefield]") {
+  const std::string I = "/scenario/scene/ice/";
+  expectError([](IceFieldSpec&, IceProperties& i) { i.thickness_m.value = 1e308; }, I + "thickness_m", "tank depth");
+  expectError([](IceFieldSpec&, IceProperties& i) { i.density_kgpm3 = 1e308; }, I + "density_kgpm3", "float");
+  expectError([](IceFieldSpec&, IceProperties& i) { i.density_kgpm3 = 1025; }, I + "density_kgpm3", "float");
 }

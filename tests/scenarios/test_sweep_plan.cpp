@@ -177,3 +177,18 @@ TEST_CASE("DP statistics rotate the thrust into the vessel axes and wrap the hea
   CHECK(st.max_position_error_m == Approx(5.0));     // 3-4-5
   CHECK(st.max_heading_error_rad == Approx(pi / 2));
 }
+
+TEST_CASE("Sweep numbers use the readers' one strict parser: no hexadecimal, subnormal or partial number",
+          "[scenarios][sweep]") {
+  double v = 0;
+  for (const char* bad : {"0x10", "4.9e-324", "1e-999", "nan", "inf", "1e", "5abc", "1,9", ""}) {
+    INFO(bad);
+    CHECK_FALSE(parseSweepNumber(bad, &v));
+  }
+  CHECK(parseSweepNumber(" +0.5 ", &v));
+  CHECK(v == 0.5);
+  CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><range from="0x1" to="0.6" step="0.1"/></parameter>)") ==
+        "/sweep/parameter[1]/range@from");
+  CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><values>0.5</values></parameter><steps>0x10</steps>)") ==
+        "/sweep/steps");
+}

@@ -1,0 +1,1 @@
+<sweep><base>default</base><parameter path="scene/ice/thickness_m"><range from="0.02" to="0.05" step="0.01"/></parameter><seed rule="per_run" base="3" paths="scene/ice_field/seed"/><steps>10</steps></sweep>
