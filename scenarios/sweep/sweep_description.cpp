@@ -23,6 +23,8 @@ namespace icetank {
 namespace {
 
 constexpr std::int64_t kMaxValuesPerParameter = 100000;   // a range beyond this is surely a typo
+// All parameters together: many long ranges would otherwise fill memory before the run count is checked.
+constexpr std::size_t kMaxValuesTotal = 1000000;
 
 std::vector<std::string> splitBlanks(const std::string& text) {
   std::vector<std::string> out;
@@ -180,6 +182,7 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
   SweepDescription d;
   d.file = file;
   int parameter_count = 0;
+  std::size_t value_count = 0;
   std::set<std::string> seen;
   for (const pugi::xml_node& c : root.children()) {
     if (c.type() != pugi::node_element) continue;
@@ -187,6 +190,11 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
     const std::string el = "/sweep/" + n;
     if (n == "parameter") {
       d.parameters.push_back(readParameter(c, file, el + "[" + std::to_string(++parameter_count) + "]"));
+      value_count += d.parameters.back().values.size();
+      if (value_count > kMaxValuesTotal)
+        throw InputError(file, d.parameters.back().element,
+                         "the parameters list more than " + std::to_string(kMaxValuesTotal) +
+                             " values together; expected fewer (a sweep of that size is surely a typo)");
       continue;
     }
     if (!seen.insert(n).second) throw InputError(file, el, "given twice");

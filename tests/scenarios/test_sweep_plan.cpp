@@ -192,3 +192,10 @@ TEST_CASE("Sweep numbers use the readers' one strict parser: no hexadecimal, sub
   CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><values>0.5</values></parameter><steps>0x10</steps>)") ==
         "/sweep/steps");
 }
+
+TEST_CASE("Many long ranges are refused before they fill memory", "[scenarios][sweep]") {
+  std::string body;
+  for (int k = 0; k < 11; ++k)
+    body += "<parameter path=\"scene/ice/thickness_m\"><range from=\"0\" to=\"99999\" step=\"1\"/></parameter>";
+  CHECK(errorElement(body) == "/sweep/parameter[11]");
+}
