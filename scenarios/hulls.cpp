@@ -475,7 +475,9 @@ HullMeshes makeHullByName(const std::string& type, const std::vector<std::pair<s
   if (it == known.end())
     throw InputError(source, "hull type '" + type + "'", "is unknown; expected box, ship, wigley, cylinder or cone");
   std::map<std::string, double> value;
-  for (const auto& [k, v] : params) {
+  for (const auto& kv : params) {
+    const std::string& k = kv.first;   // not a structured binding: C++17 lambdas cannot capture those (clang)
+    const double v = kv.second;
     const bool ok = std::any_of(it->second.begin(), it->second.end(), [&](const Spec& s) { return k == s.name; });
     if (!ok) {
       std::string names;

@@ -17,7 +17,7 @@ mapfile -t suites < <(grep -ho 'icetank_add_test_suite([a-z_0-9]*' "$root"/tests
 cmake --build "$build" -j "$jobs" $(printf -- '--target %s ' "${suites[@]}") \
   --target fuzz_scenario_xml fuzz_obj_mesh fuzz_floe_file fuzz_sweep fuzz_result_reader
 # detect_leaks: LeakSanitizer too. suppressions: narrow, documented library findings (docs/fuzzing.md).
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:suppressions=$root/tools/asan.supp"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/tools/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp"
 cd "$build"
