@@ -105,9 +105,12 @@ void validateListedFloes(const std::vector<FloeSpec>& floes, const FloeListSourc
     boxes[k] = boxOf(floes[k].outline_world_m);
     size_sum_m += std::max(boxes[k].width(), boxes[k].height());
   }
-  // Cells of about the mean floe size: a query then meets O(1) neighbours (the grid caps the cell count).
+  // Cells of about the mean floe size: a query then meets O(1) neighbours. At most ~4 cells per floe, so that
+  // a few tiny floes in a big tank do not allocate a huge grid.
   const Aabb2 tank_box{0, -0.5 * tank.width_m, tank.length_m, 0.5 * tank.width_m};
-  UniformBoxGrid grid(tank_box, std::max(size_sum_m / static_cast<double>(floes.size()), 1e-9 * tank.length_m));
+  const auto max_cells = std::max<std::int64_t>(1024, 4 * static_cast<std::int64_t>(floes.size()));
+  UniformBoxGrid grid(tank_box, std::max(size_sum_m / static_cast<double>(floes.size()), 1e-9 * tank.length_m),
+                      max_cells);
   std::vector<std::vector<Eigen::Vector2d>> scratch_a, scratch_b;
   for (std::size_t k = 0; k < floes.size(); ++k) {
     const auto& pa = piecesOf(floes[k], scratch_a);
