@@ -36,7 +36,8 @@ for t in "${targets[@]}"; do
     *) max_len=16384 ;;
   esac
   # libhdf5 1.10.8 itself crashes on some corrupted files (docs/fuzzing.md): the result reader runs in fork
-  # mode past crashes, and each crash is replayed below; only one whose top frames lie in libhdf5 is excused.
+  # mode past crashes, and each crash is replayed below; only one with libhdf5 in its top four frames (under
+  # memcpy and its interceptor) is excused.
   extra=()
   [ "$t" = fuzz_result_reader ] && extra=(-fork=1 -ignore_crashes=1)
   # -rss_limit_mb: a reader must refuse, not allocate, a huge input; -timeout: no input may take 10 s.
@@ -49,11 +50,12 @@ for t in "${targets[@]}"; do
   library_crashes=0
   for crash in "$findings"/crash-*; do
     [ -e "$crash" ] || continue
-    if "$build/tests/fuzz/$t" "$crash" 2>&1 | grep -E '^ +#[0-2] ' | grep -q 'libhdf5'; then
+    replay=$("$build/tests/fuzz/$t" "$crash" 2>&1 || true)
+    if grep -qE '^ +#[0-3] .*libhdf5' <<<"$replay"; then
       library_crashes=$((library_crashes + 1))
       mkdir -p "$findings/libhdf5" && mv "$crash" "$findings/libhdf5/"
     else
-      "$build/tests/fuzz/$t" "$crash" 2>&1 | tail -40
+      tail -40 <<<"$replay"
       echo "fuzz: $t FAILED: $crash crashes outside libhdf5"
       exit 1
     fi
