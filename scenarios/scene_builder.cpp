@@ -19,6 +19,10 @@ namespace icetank {
 
 namespace {
 
+// Largest distance [m] of a scaled hull point from the hull's origin: far beyond any ship, and small enough
+// that a scale like 1e308 is refused before it makes the mesh and every load infinite.
+constexpr double kMaxHullExtent_m = 1e9;
+
 // A built-in hull at the scenario's scale: lengths (parameters ending in _m) scale with lambda, angles and
 // counts do not.
 HullMeshes builtinHull(const VesselSpec& v, const std::string& file) {
@@ -26,7 +30,7 @@ HullMeshes builtinHull(const VesselSpec& v, const std::string& file) {
   for (auto& [k, val] : params)
     if (k.size() > 2 && k.compare(k.size() - 2, 2, "_m") == 0) {
       val *= v.scale;
-      if (!std::isfinite(val) || std::abs(val) > 1e9)
+      if (!std::isfinite(val) || std::abs(val) > kMaxHullExtent_m)
         throw InputError(file, "/scenario/scene/vessel/scale",
                          "scale " + std::to_string(v.scale) + " makes the hull's " + k + " " + std::to_string(val) +
                              " m; expected a scale that keeps the hull within 1e9 m");
@@ -61,9 +65,9 @@ RigidBody makeVessel(const Scenario& sc, const Environment& env, SceneInfo& info
     fluid = loadFluidMesh(v.fluid_mesh_path, v.scale);
     pieces = loadCollisionPieces(v.collision_mesh_path, v.scale);
   }
-  // A scale that overflows the hull (1e308) makes every load infinite; say which value to change.
+  // A mesh file scaled beyond kMaxHullExtent_m: say which value to change.
   for (const auto& p : fluid.vertices_m)
-    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 1e9)
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxHullExtent_m)
       throw InputError(sc.source_path, "/scenario/scene/vessel/scale",
                        "the scaled hull reaches " + std::to_string(p.cwiseAbs().maxCoeff()) +
                            " m from its origin; expected a scale that keeps the hull within 1e9 m");
