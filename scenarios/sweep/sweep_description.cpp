@@ -3,8 +3,10 @@
 #include "scenarios/sweep/sweep_description.hpp"
 
 #include "io/detail/input_path.hpp"
+#include "io/detail/text_number.hpp"
 #include "io/detail/xml_element.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/scenario.hpp"
 #include "scenarios/builtin.hpp"
 
@@ -24,6 +26,8 @@ namespace icetank {
 namespace {
 
 constexpr std::int64_t kMaxValuesPerParameter = 100000;   // a range beyond this is surely a typo
+// All parameters together: many long ranges would otherwise fill memory before the run count is checked.
+constexpr std::size_t kMaxValuesTotal = 1000000;
 
 std::vector<std::string> splitBlanks(const std::string& text) {
   std::vector<std::string> out;
@@ -159,16 +163,8 @@ SweepParameter readParameter(const pugi::xml_node& node, const std::string& file
 }  // namespace
 
 bool parseSweepNumber(const std::string& text, double* value) {
-  const std::size_t b = text.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return false;
-  const std::size_t e = text.find_last_not_of(" \t\r\n");
-  const std::string t = text.substr(b, e - b + 1);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return false;
-  *value = v;
-  return true;
+  // The readers' one number parser: strtod would take hexadecimal, follow the C locale and keep subnormals.
+  return detail::parseFiniteDouble(text, *value);
 }
 
 std::string formatSweepNumber(double value) {
@@ -191,6 +187,7 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
   SweepDescription d;
   d.file = file;
   int parameter_count = 0;
+  std::size_t value_count = 0;
   std::set<std::string> seen;
   for (const pugi::xml_node& c : root.children()) {
     if (c.type() != pugi::node_element) continue;
@@ -198,6 +195,11 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
     const std::string el = "/sweep/" + n;
     if (n == "parameter") {
       d.parameters.push_back(readParameter(c, file, el + "[" + std::to_string(++parameter_count) + "]"));
+      value_count += d.parameters.back().values.size();
+      if (value_count > kMaxValuesTotal)
+        throw InputError(file, d.parameters.back().element,
+                         "the parameters list more than " + std::to_string(kMaxValuesTotal) +
+                             " values together; expected fewer (a sweep of that size is surely a typo)");
       continue;
     }
     if (!seen.insert(n).second) throw InputError(file, el, "given twice");
@@ -284,12 +286,9 @@ SweepDescription readSweepText(const std::string& xml, const std::string& file, 
 
 SweepDescription readSweepFile(const std::string& path) {
   detail::rejectDirectory(path, "a sweep XML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the sweep file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readInputFile(path, "sweep file", kMaxScenarioFileBytes);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return readSweepText(ss.str(), path, dir.empty() ? "." : dir);
+  return readSweepText(text, path, dir.empty() ? "." : dir);
 }
 
 }  // namespace icetank

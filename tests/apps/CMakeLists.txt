@@ -23,3 +23,7 @@ set_tests_properties(cli.option_values PROPERTIES TIMEOUT 300)
 add_test(NAME view_server.attacks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_server_test.py
          $<TARGET_FILE:icetank>)
 set_tests_properties(view_server.attacks PROPERTIES TIMEOUT 120)
+# `icetank check` refuses what `run` refuses (issue 15): mutated built-in scenario through --set.
+add_test(NAME check_cli.refuses_what_run_refuses
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.sh $<TARGET_FILE:icetank>)
+set_tests_properties(check_cli.refuses_what_run_refuses PROPERTIES TIMEOUT 300)
