@@ -51,8 +51,11 @@ fs::path scratch(const std::string& name) {
 }  // namespace
 
 TEST_CASE("a duration of more than 10^9 time steps is refused, never turned into 1 step", "[io][scenario][errors]") {
-  // 30 s / 4.9e-324 s is infinite; 1e300 / 1e-300 overflows; both used to give 1 step.
-  for (const char* dt : {"4.9e-324", "1e-300", "1e-8"}) {
+  // 30 s / 4.9e-324 s is infinite; 1e300 / 1e-300 overflows; both used to give 1 step. A subnormal time step
+  // is now refused by the strict number parser already (io/detail/text_number.hpp), before the step count.
+  CHECK_THAT(errorOf(simulation("<time_step_s>4.9e-324</time_step_s><duration_s>30</duration_s>")),
+             Contains("/scenario/simulation/time_step_s") && Contains("4.9e-324"));
+  for (const char* dt : {"1e-300", "1e-8"}) {
     const std::string e = errorOf(simulation(std::string("<time_step_s>") + dt + "</time_step_s><duration_s>30</duration_s>"));
     CHECK_THAT(e, Contains("/scenario/simulation/duration_s: "));
     CHECK_THAT(e, Contains("more than the limit of 1000000000 steps"));
