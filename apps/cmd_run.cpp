@@ -39,9 +39,9 @@ void reportSolverConvergence(const Simulation& sim) {
     return;
   }
   const double share = steps > 0 ? 100.0 * static_cast<double>(capped) / static_cast<double>(steps) : 0.0;
-  std::printf("contact solver: tolerance %.3g of %.3g m/s; %lld of %lld steps (%.2f %%) hit the cap of %d iterations\n",
-              s.tolerance, s.reference_speed_mps, static_cast<long long>(capped), static_cast<long long>(steps), share,
-              s.max_iterations);
+  std::printf("contact solver: error control at %.3g (estimated impulse error / largest impulse); %lld of %lld "
+              "steps (%.2f %%) hit the cap of %d iterations\n",
+              s.tolerance, static_cast<long long>(capped), static_cast<long long>(steps), share, s.max_iterations);
   if (share > 1.0)
     std::fprintf(stderr, "icetank run: warning: the contact solver hit its iteration cap in %lld of %lld steps "
                          "(%.2f %% > 1 %%); the loads of those steps are not converged. Raise "
