@@ -7,8 +7,11 @@
     <threads>2</threads>
     <time_step_s>0.005</time_step_s>
     <duration_s>20</duration_s>
-    <solver_iterations>25</solver_iterations>
-    <solver_tolerance_Ns>1e-6</solver_tolerance_Ns>
+    <solver>apgd</solver>
+    <solver_tolerance>1e-3</solver_tolerance>
+    <solver_max_iterations>250</solver_max_iterations>
+    <solver_reference_speed_mps>0.4</solver_reference_speed_mps>
+    <split_impulse_iterations>12</split_impulse_iterations>
     <seed>42</seed>
     <friction>pyramid</friction>
     <vessel_constraints>mass_splitting</vessel_constraints>
