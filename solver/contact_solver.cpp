@@ -216,9 +216,11 @@ void ContactSolver::iteratePgs(const SweepViews& views, const SolverSettings& se
     }
     if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
     stats.iterations = it + 1;
-    {
+    // At a fixed count only the last window of iterations is monitored: enough for the reported estimate,
+    // and the other iterations skip the reduction.
+    if (controlled || it + 1 + ConvergenceMonitor::kWindow >= settings.max_iterations) {
       // Largest impulse change and impulse of this iteration (max is exact in any order; blocks keep it
-      // ordered). Evaluated at fixed counts too, so that they report their error estimate.
+      // ordered).
       using Pair = Eigen::Vector2d;
       const Pair r = parallelReduceOrdered<Pair>(
           "icetank::solver::change", rows_.manifolds, Pair(0, 0),
