@@ -6,12 +6,14 @@
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
+#include "scenarios/simulation_checkpoint.hpp"
 #include "solver/contact_solver.hpp"
 
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -19,7 +21,11 @@ namespace icetank::cli {
 
 namespace {
 volatile bool g_stop = false;
-extern "C" void onSignal(int) { g_stop = true; }
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onSignal(int sig) {
+  g_signal = sig;
+  g_stop = true;
+}
 
 std::string formatDuration(double s) {
   char buf[32];
@@ -55,9 +61,14 @@ int runCommand(const Args& args) {
   std::optional<int> threads;   // not given: the scenario's <threads>
   std::int64_t steps = -1;      // not given: the scenario's <steps> or <duration_s>
   bool quiet = false;
+  std::string restart;
+  double every_wall_s = -1, every_sim_s = -1;   // -1: the scenario's
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--threads") threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
+    else if (a == "--restart") restart = optionValue(args, i);
+    else if (a == "--checkpoint-every") every_wall_s = numberOption(a, optionValue(args, i), 0, 1e9);
+    else if (a == "--checkpoint-every-sim") every_sim_s = numberOption(a, optionValue(args, i), 0, 1e12);
     else if (a == "--out") out_dir = outputDirectoryOption(a, optionValue(args, i));
     else if (a == "--steps") steps = integerOption(a, optionValue(args, i), 1, kMaxSteps);
     else if (a == "--quiet") quiet = true;
@@ -66,18 +77,25 @@ int runCommand(const Args& args) {
       return 2;
     } else scenario_arg = a;
   }
-  if (scenario_arg.empty()) {
+  if (scenario_arg.empty() && restart.empty()) {
     std::cerr << "usage: icetank run SCENARIO.xml|NAME [--threads N] [--out DIR] [--steps N] [--quiet]\n"
+              << "                   [--checkpoint-every S] [--checkpoint-every-sim S] [--restart CHECKPOINT]\n"
               << "  --threads N  worker threads, 0.." << kMaxThreads << " (0: all hardware threads; default: the scenario's)\n"
               << "  --steps N    steps to run, 1.." << kMaxSteps << " (default: the scenario's)\n"
+              << "  --checkpoint-every S      checkpoint every S seconds of wall time (0: never; default: the scenario's)\n"
+              << "  --checkpoint-every-sim S  checkpoint every S seconds of simulated time (0: never)\n"
+              << "  --restart CHECKPOINT      continue the run of a checkpoint (SCENARIO may then be left out)\n"
               << "built-in scenarios:";
     for (const auto& b : builtinScenarios()) std::cerr << " " << b.name;
     std::cerr << "\n";
     return 2;
   }
   Scenario scenario;
+  std::shared_ptr<const Checkpoint> checkpoint;
   try {
-    scenario = loadScenario(scenario_arg);
+    if (!restart.empty()) checkpoint = std::make_shared<const Checkpoint>(readCheckpointFile(restart));
+    scenario = scenario_arg.empty() ? checkpointScenario(*checkpoint, restart) : loadScenario(scenario_arg);
+    if (scenario_arg.empty()) scenario_arg = scenario.source_path;
   } catch (const InputError& e) {
     std::cerr << "icetank run: " << e.what() << "\n";
     return 1;
@@ -87,8 +105,19 @@ int runCommand(const Args& args) {
   SimulationOptions opts;
   opts.output_directory = out_dir;
   opts.steps = steps;
+  opts.restart = checkpoint;
+  opts.restart_path = restart;
+  opts.checkpoint_interval_wall_s = every_wall_s;
+  opts.checkpoint_interval_sim_s = every_sim_s;
   const auto wall0 = std::chrono::steady_clock::now();
-  Simulation sim(scenario, opts);
+  std::unique_ptr<Simulation> sim_owner;
+  try {
+    sim_owner = std::make_unique<Simulation>(scenario, opts);
+  } catch (const InputError& e) {   // a checkpoint that does not fit the scenario, or unwritable output
+    std::cerr << "icetank run: " << e.what() << "\n";
+    return 1;
+  }
+  Simulation& sim = *sim_owner;
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::cout << "icetank: " << scenario_arg << " — " << sim.stepsTotal() << " steps of "
             << scenario.simulation.time_step_s << " s on " << runtime.threads() << " thread(s), "
@@ -98,6 +127,9 @@ int runCommand(const Args& args) {
     std::cout << "vessel: mass " << sim.sceneInfo().vessel_mass_kg << " kg, displacement "
               << sim.sceneInfo().vessel_displacement_m3 << " m^3\n";
   std::cout << "set-up: " << setup_s << " s\n";
+  if (checkpoint)
+    std::cout << "restarted from " << restart << " at step " << sim.stepsDone() << " (t = " << sim.world().time_s
+              << " s)\n";
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -122,10 +154,26 @@ int runCommand(const Args& args) {
     std::cerr << "\nicetank run: " << e.what() << "\n";
     rc = 1;
   }
+  std::string checkpoint_note;
+  if (g_stop && rc == 0 && sim.stepsDone() < sim.stepsTotal()) {
+    // Stopped by SIGINT/SIGTERM (Ctrl-C, a cluster's time limit): save the state so the run can go on.
+    std::string why;
+    checkpoint_note = sim.writeCheckpoint(&why) ? "; checkpoint " + sim.checkpointPath() + " (continue with "
+                                                      "icetank run --restart " + sim.checkpointPath() + ")"
+                                                : "; no checkpoint: " + why;
+  }
   sim.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   std::printf("\n");
-  if (g_stop) std::cout << "stopped by signal at step " << sim.stepsDone() << "; the output is complete up to it\n";
+  if (g_stop)
+    std::cout << "stopped by signal at step " << sim.stepsDone() << "; the output is complete up to it"
+              << checkpoint_note << "\n";
+  if (!sim.checkpointProblem().empty())
+    std::cerr << "icetank run: warning: periodic checkpoints stopped: " << sim.checkpointProblem() << "\n";
+  if (sim.checkpointsWritten() > 0)
+    std::printf("checkpoints: %lld written, the last %.1f MB in %.3f s\n",
+                static_cast<long long>(sim.checkpointsWritten()), static_cast<double>(sim.lastCheckpointBytes()) / 1e6,
+                sim.lastCheckpointSeconds());
   std::cout << "stage timings (total s, share):\n";
   double sum = 0;
   for (double t : sim.stageTimes()) sum += t;
@@ -139,6 +187,9 @@ int runCommand(const Args& args) {
               static_cast<long long>(sim.world().floes.size()));
   std::printf("state hash: 0x%016llx\n", static_cast<unsigned long long>(sim.stateHash()));
   reportSolverConvergence(sim);
+  // Stopped by a signal: exit as the shell reports a process killed by it (130 for SIGINT, 143 for SIGTERM),
+  // so scripts and job schedulers see that the run did not finish.
+  if (g_stop && rc == 0 && sim.stepsDone() < sim.stepsTotal()) return 128 + static_cast<int>(g_signal);
   return rc;
 }
 

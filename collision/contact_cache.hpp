@@ -12,6 +12,7 @@
 // sorted array (binary search); duplicate keys keep the first contact in contact order, so the result is
 // deterministic.
 #include "collision/contacts.hpp"
+#include "kernels/state_stream.hpp"
 #include "kernels/world/world.hpp"
 
 #include <cstdint>
@@ -36,6 +37,15 @@ class ContactCache {
   bool find(std::uint64_t key_a, std::uint64_t key_b, std::uint32_t feature_id, Impulses& out) const;
   std::int64_t size() const { return static_cast<std::int64_t>(entries_.size()); }
   void clear() { entries_.clear(); }
+  // Checkpoints: the stored impulses, so a restarted run warm-starts exactly as the uninterrupted one.
+  void saveState(StateWriter& out) const {
+    out.section("contact_cache");
+    out.putVector(entries_);
+  }
+  void loadState(StateReader& in) {
+    in.section("contact_cache");
+    entries_ = in.getVector<Entry>();
+  }
 
  private:
   struct Entry {

@@ -60,6 +60,15 @@ class NarrowPhase {
   const Stats& stats() const { return stats_; }
   Options& options() { return options_; }
   void clearAxisCache() { axis_cache_.clear(); }
+  // Checkpoints: the separating-axis cache (it decides which pairs leave early, and so the statistics).
+  void saveState(StateWriter& out) const {
+    out.section("narrow_phase_axes");
+    out.putVector(axis_cache_);
+  }
+  void loadState(StateReader& in) {
+    in.section("narrow_phase_axes");
+    axis_cache_ = in.getVector<AxisEntry>();
+  }
   std::int64_t axisCacheSize() const { return static_cast<std::int64_t>(axis_cache_.size()); }
   // Bytes held by the staging and cache buffers per contact of the last call.
   double bytesHeld() const;

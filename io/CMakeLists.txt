@@ -15,5 +15,7 @@ target_sources(icetank_io PRIVATE csv_writer.cpp hdf5_file.cpp detail/hdf5_check
 target_link_libraries(icetank_io PRIVATE ZLIB::ZLIB CGAL::CGAL)
 target_sources(icetank_io PRIVATE obj_mesh.cpp mesh_checks.cpp detail/obj_reader.cpp detail/convex_piece.cpp
                detail/obj_numbers.cpp)
+# Checkpoints of a run (framing; the state itself comes from the stages).
+target_sources(icetank_io PRIVATE checkpoint_file.cpp)
 target_sources(icetank_io PRIVATE scenario_reader.cpp output_directory.cpp detail/xml_element.cpp detail/scenario_sections.cpp
                detail/scene_section.cpp detail/scenario_validation.cpp)

@@ -8,6 +8,8 @@
 #include <cinttypes>
 #include <cstring>
 
+#include <unistd.h>
+
 namespace icetank {
 
 std::vector<std::string> csvChannelGroups() {
@@ -36,7 +38,7 @@ std::vector<std::string> resolveChannelGroups(const std::vector<std::string>& ch
 }
 
 CsvWriter::CsvWriter(const std::string& path, int digits, const std::vector<std::string>& channels,
-                     const std::string& scenario_file)
+                     const std::string& scenario_file, std::int64_t resume_at_bytes)
     : path_(path), digits_(digits) {
   if (digits < 0 || digits > 17)
     throw InputError(scenario_file, "/scenario/output/digits",
@@ -50,6 +52,20 @@ CsvWriter::CsvWriter(const std::string& path, int digits, const std::vector<std:
   for (const CsvVectorColumn* c : columns_)
     for (const char* comp : c->components) header_.push_back(std::string(c->stem) + "_" + comp + " [" + c->unit + "]");
 
+  if (resume_at_bytes >= 0) {
+    // Keep the rows up to the checkpoint, drop those a killed run wrote after it.
+    file_ = std::fopen(path.c_str(), "r+");
+    const bool long_enough = file_ && std::fseek(file_, 0, SEEK_END) == 0 && std::ftell(file_) >= resume_at_bytes;
+    if (!long_enough || ::ftruncate(::fileno(file_), resume_at_bytes) != 0 || std::fseek(file_, 0, SEEK_END) != 0 ||
+        std::ftell(file_) != resume_at_bytes) {
+      const std::string why = file_ && !long_enough ? "the file is shorter than that" : std::strerror(errno);
+      if (file_) std::fclose(file_);
+      file_ = nullptr;
+      throw InputError(path, "csv_file", "cannot continue the time series of the checkpoint at byte " +
+                                             std::to_string(resume_at_bytes) + ": " + why);
+    }
+    return;
+  }
   file_ = std::fopen(path.c_str(), "w");
   if (!file_)
     throw InputError(scenario_file, "/scenario/output/csv_file",
@@ -61,6 +77,12 @@ CsvWriter::CsvWriter(const std::string& path, int digits, const std::vector<std:
 }
 
 CsvWriter::~CsvWriter() { close(); }
+
+std::int64_t CsvWriter::bytesWritten() {
+  if (!file_) return -1;
+  std::fflush(file_);
+  return static_cast<std::int64_t>(std::ftell(file_));
+}
 
 void CsvWriter::writeRow(const StepRecord& r) {
   if (!file_) return;

@@ -54,8 +54,10 @@ std::vector<std::string> resolveChannelGroups(const std::vector<std::string>& ch
 class CsvWriter {
  public:
   // digits: after the decimal point, 0..17 (17 round-trips a double); channels: groups, empty = all.
+  // resume_at_bytes >= 0: continue an existing file (a restarted run) after its first resume_at_bytes
+  // bytes, dropping what follows them; the header is then not written again.
   CsvWriter(const std::string& path, int digits, const std::vector<std::string>& channels,
-            const std::string& scenario_file = "");
+            const std::string& scenario_file = "", std::int64_t resume_at_bytes = -1);
   ~CsvWriter();   // closes
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -63,6 +65,7 @@ class CsvWriter {
   void writeRow(const StepRecord& r);   // one line: time [s], step, then the selected components
   void flush();                         // to the OS, so a run that dies keeps its rows
   void close();                         // idempotent
+  std::int64_t bytesWritten();          // file size after a flush: the restart point of a checkpoint
   const std::vector<std::string>& header() const { return header_; }   // column names with units
 
  private:

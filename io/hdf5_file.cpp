@@ -105,7 +105,13 @@ static auto guard(const std::string& file, const std::string& object, F&& f) -> 
 Hdf5File::Hdf5File(const std::string& path, Mode mode) : impl_(std::make_unique<Impl>()), path_(path) {
   H5::Exception::dontPrint();   // errors reach the user once, as Hdf5Error, not as HDF5's stack dump
   guard(path_, "/", [&] {
-    impl_->file = H5::H5File(path_, mode == Mode::Create ? H5F_ACC_TRUNC : H5F_ACC_RDONLY);
+    H5::FileAccPropList fapl;
+    // A file being written takes no lock (HDF5 1.10 locks it exclusively by default), so that a reader
+    // (h5py, `icetank view`) can open it while the run goes on (docs/output.md "Reading a running result").
+    if (mode != Mode::ReadOnly && H5Pset_file_locking(fapl.getId(), false, true) < 0)
+      throw Hdf5Error(path_, "/", "HDF5 refused to disable file locking");
+    const unsigned flags = mode == Mode::Create ? H5F_ACC_TRUNC : mode == Mode::Append ? H5F_ACC_RDWR : H5F_ACC_RDONLY;
+    impl_->file = H5::H5File(path_, flags, H5::FileCreatPropList::DEFAULT, fapl);
     impl_->open = true;
     // A file being written holds what this process wrote; only a file opened for reading is distrusted.
     impl_->file_bytes = mode == Mode::ReadOnly ? impl_->file.getFileSize() : ~std::uint64_t{0};
@@ -323,6 +329,28 @@ void Hdf5File::appendRaw(const std::string& path, Hdf5Scalar type, const void* d
     file_space.selectHyperslab(H5S_SELECT_SET, count, start);
     H5::DataSpace mem_space(rank, count);
     d.write(data, memoryType(type), mem_space, file_space);
+  });
+}
+
+void Hdf5File::truncateRows(const std::string& path, std::uint64_t rows) {
+  guard(path_, path, [&] {
+    auto it = impl_->appendables.find(path);
+    if (it == impl_->appendables.end()) it = impl_->appendables.emplace(path, impl_->file.openDataSet(path)).first;
+    H5::DataSet& d = it->second;
+    hsize_t dims[2] = {0, 1};
+    d.getSpace().getSimpleExtentDims(dims);
+    if (rows > dims[0])
+      throw Hdf5Error(path_, path, "has " + std::to_string(dims[0]) + " rows, fewer than the " + std::to_string(rows) +
+                                       " to keep");
+    dims[0] = rows;
+    d.extend(dims);   // H5Dset_extent: shrinking drops the rows beyond
+  });
+}
+
+void Hdf5File::remove(const std::string& object_path) {
+  guard(path_, object_path, [&] {
+    impl_->appendables.erase(object_path);
+    impl_->file.unlink(object_path);
   });
 }
 

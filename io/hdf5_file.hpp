@@ -39,7 +39,8 @@ template <> struct Hdf5ScalarOf<std::uint8_t> { static constexpr Hdf5Scalar valu
 
 class Hdf5File {
  public:
-  enum class Mode { Create, ReadOnly };   // Create truncates an existing file
+  // Create truncates an existing file; Append opens one for reading and writing (a restarted run).
+  enum class Mode { Create, ReadOnly, Append };
   Hdf5File(const std::string& path, Mode mode);
   // Opens the bytes of a whole file held in memory, read-only (HDF5's core driver; nothing touches the disk).
   // `name` stands for the file in error messages.
@@ -92,6 +93,10 @@ class Hdf5File {
     appendRaw(path, Hdf5ScalarOf<T>::value, data, rows);
   }
 
+  // Keeps the first `rows` rows of an extendible dataset (a restart drops what followed its checkpoint).
+  void truncateRows(const std::string& path, std::uint64_t rows);
+  // Unlinks a group or dataset (its space is not reclaimed inside the file).
+  void remove(const std::string& object_path);
   // ---- reading ----
   std::vector<std::uint64_t> shape(const std::string& path) const;   // dataset extents
   // A 1-D or 2-D dataset of numbers converted to T, row-major; `shape_out` receives its dims. Throws

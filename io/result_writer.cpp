@@ -11,6 +11,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -192,6 +193,36 @@ VesselGeometry captureVesselGeometry(const World& world) {
 }
 
 ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads) : scenario_(scenario) {
+  openFiles(out_dir, -1);
+  if (!h5_) return;
+  writeRootAttributes(threads);
+  createTimeSeries();
+  h5_->flush();
+  xdmf_->write();
+}
+
+ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads, StateReader& resume)
+    : scenario_(scenario) {
+  resume.section("result_writer");
+  const auto steps = resume.get<std::int64_t>();
+  const auto csv_bytes = resume.get<std::int64_t>();
+  const bool had_csv = resume.get<std::uint8_t>() != 0, had_h5 = resume.get<std::uint8_t>() != 0;
+  if (had_csv != !scenario_.output.csv_file.empty() || had_h5 != !scenario_.output.hdf5_file.empty())
+    resume.fail("the checkpoint's output files are not the scenario's");
+  resuming_ = true;
+  openFiles(out_dir, had_csv ? csv_bytes : -1);
+  steps_written_ = steps;
+  if (!h5_) return;
+  truncateTo(resume);
+  Hdf5File& h = *h5_;
+  const std::int64_t restarts = h.hasAttribute("/", "restarts") ? h.intAttribute("/", "restarts") : 0;
+  h.setAttribute("/", "restarts", restarts + 1);
+  h.setAttribute("/", "threads", std::int64_t{threads});   // of the latest part of the run
+  h.flush();
+  xdmf_->write();
+}
+
+void ResultWriter::openFiles(const std::string& out_dir, std::int64_t csv_resume_bytes) {
   const OutputSettings& o = scenario_.output;
   namespace fs = std::filesystem;
   if (const std::string problem = outputDirectoryProblem(out_dir); !problem.empty())
@@ -203,7 +234,7 @@ ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir,
                      "cannot create output folder '" + out_dir + "': " + ec.message());
   if (!o.csv_file.empty()) {
     csv_path_ = (fs::path(out_dir) / o.csv_file).string();
-    csv_ = std::make_unique<CsvWriter>(csv_path_, o.digits, o.channels, scenario_.source_path);
+    csv_ = std::make_unique<CsvWriter>(csv_path_, o.digits, o.channels, scenario_.source_path, csv_resume_bytes);
   } else {
     resolveChannelGroups(o.channels, scenario_.source_path);   // still reject a wrong channel name
   }
@@ -211,9 +242,15 @@ ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir,
 
   hdf5_path_ = (fs::path(out_dir) / o.hdf5_file).string();
   xdmf_path_ = (fs::path(hdf5_path_).replace_extension(".xmf")).string();
-  h5_ = std::make_unique<Hdf5File>(hdf5_path_, Hdf5File::Mode::Create);
+  if (resuming_ && !fs::is_regular_file(hdf5_path_))
+    throw InputError(hdf5_path_, "hdf5_file", "the result file of the checkpointed run is missing; it is continued, "
+                                              "not written anew");
+  h5_ = std::make_unique<Hdf5File>(hdf5_path_, resuming_ ? Hdf5File::Mode::Append : Hdf5File::Mode::Create);
   xdmf_ = std::make_unique<XdmfWriter>(xdmf_path_, fs::path(hdf5_path_).filename().string());
+}
 
+void ResultWriter::writeRootAttributes(int threads) {
+  const OutputSettings& o = scenario_.output;
   Hdf5File& h = *h5_;
   h.setAttribute("/", "format", std::string("icetank-result"));
   h.setAttribute("/", "format_version", std::int64_t{1});
@@ -234,9 +271,6 @@ ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir,
   h.setAttribute("/tank", "depth_m", scenario_.scene.tank.depth_m);
   h.setAttribute("/tank", "walls", std::int64_t{scenario_.scene.tank.walls ? 1 : 0});
   h.createGroup("/snapshots");
-  createTimeSeries();
-  h.flush();
-  xdmf_->write();
 }
 
 ResultWriter::~ResultWriter() {
@@ -281,7 +315,9 @@ void ResultWriter::writeStep(const StepRecord& record) {
   ++steps_written_;
   if (!h5_) return;
   pending_steps_.push_back(record);
-  if (static_cast<int>(pending_steps_.size()) >= kFlushEverySteps) flush();
+  if (static_cast<int>(pending_steps_.size()) >= kFlushEverySteps ||
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= kFlushEveryWallSeconds)
+    flush();
 }
 
 bool ResultWriter::snapshotDue(std::int64_t step) const {
@@ -343,6 +379,7 @@ void ResultWriter::appendPending() {
     h.appendRows("/events/fracture/load_N", load.data(), m);
     h.appendRows("/events/fracture/children_ids", children.data(), children.size());
     h.appendRows("/events/fracture/children_offset", offsets.data(), m);
+    events_written_ += m;
     pending_events_.clear();
   }
 }
@@ -452,9 +489,69 @@ void ResultWriter::writeSummary(const RunSummary& r) {
 void ResultWriter::flush() {
   if (closed_) return;
   if (csv_) csv_->flush();
+  last_flush_ = std::chrono::steady_clock::now();
   if (!h5_) return;
   appendPending();
   h5_->flush();
+}
+
+void ResultWriter::saveState(StateWriter& out) {
+  flush();
+  out.section("result_writer");
+  out.put(steps_written_);
+  out.put(static_cast<std::int64_t>(csv_ ? csv_->bytesWritten() : -1));
+  out.put(static_cast<std::uint8_t>(csv_ ? 1 : 0));
+  out.put(static_cast<std::uint8_t>(h5_ ? 1 : 0));
+  if (!h5_) return;
+  out.put(events_written_);
+  out.put(event_children_total_);
+  out.put(static_cast<std::uint8_t>(vessel_written_ ? 1 : 0));
+  const auto& entries = xdmf_->entries();
+  out.put(static_cast<std::uint64_t>(entries.size()));
+  for (const XdmfSnapshotEntry& e : entries) {
+    out.putString(e.group);
+    out.put(e.time_s);
+    out.put(e.floes);
+    out.put(e.vertices);
+    out.put(e.topology_length);
+  }
+}
+
+void ResultWriter::truncateTo(StateReader& resume) {
+  events_written_ = resume.get<std::uint64_t>();
+  event_children_total_ = resume.get<std::uint64_t>();
+  vessel_written_ = resume.get<std::uint8_t>() != 0;
+  const auto snapshots = resume.get<std::uint64_t>();
+  if (snapshots > (std::uint64_t(1) << 32)) resume.fail("too many snapshots: " + std::to_string(snapshots));
+  std::vector<std::string> kept;
+  std::vector<XdmfSnapshotEntry> entries;
+  for (std::uint64_t k = 0; k < snapshots; ++k) {
+    XdmfSnapshotEntry e;
+    e.group = resume.getString();
+    resume.get(e.time_s);
+    resume.get(e.floes);
+    resume.get(e.vertices);
+    resume.get(e.topology_length);
+    kept.push_back(e.group);
+    entries.push_back(std::move(e));
+  }
+  xdmf_->setEntries(std::move(entries));
+  Hdf5File& h = *h5_;
+  const std::uint64_t steps = static_cast<std::uint64_t>(steps_written_);
+  // Every per-step series has one row per written step; the events have their own counts.
+  for (const char* group : {"/timeseries", "/counters", "/timings"})
+    for (const std::string& name : h.listGroup(group)) h.truncateRows(std::string(group) + "/" + name, steps);
+  for (const std::string& name : h.listGroup("/events/fracture")) {
+    const std::string path = "/events/fracture/" + name;
+    if (name == "children_ids") h.truncateRows(path, event_children_total_);
+    else if (name == "children_offset") h.truncateRows(path, events_written_ + 1);
+    else h.truncateRows(path, events_written_);
+  }
+  for (const std::string& name : h.listGroup("/snapshots")) {
+    const std::string path = "/snapshots/" + name;
+    if (std::find(kept.begin(), kept.end(), path) == kept.end()) h.remove(path);
+  }
+  if (h.exists("/summary")) h.remove("/summary");   // the interrupted part's; the run's comes at its end
 }
 
 void ResultWriter::close() {

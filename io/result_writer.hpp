@@ -7,18 +7,25 @@
 //   - an XDMF file beside it so ParaView opens the snapshots as polygons (io/xdmf_writer).
 //
 // Crash safety: steps and events are buffered in memory and written, then H5Fflush'ed, every
-// kFlushEverySteps steps and after every snapshot; between those points HDF5 is not touched, so a run that
-// dies (exception, Ctrl-C, NaN diagnostic, kill) leaves a file that opens and holds every flushed step.
+// kFlushEverySteps steps, every kFlushEveryWallSeconds of wall time and after every snapshot; between those
+// points HDF5 is not touched, so a run that dies (exception, Ctrl-C, NaN diagnostic, kill) leaves a file that
+// opens and holds every flushed step, and a reader may open the file while it is written (docs/output.md).
 // close() is idempotent and called from the destructor.
+//
+// Restart (docs/output.md "Checkpoints"): saveState records how far the files are written; the resuming
+// constructor opens them again, drops whatever a killed run wrote after that point and appends from it, so
+// the continued files hold every step exactly once.
 #include "io/csv_writer.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/scenario.hpp"
 #include "io/step_record.hpp"
+#include "kernels/state_stream.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -91,10 +98,14 @@ class XdmfWriter;
 class ResultWriter {
  public:
   static constexpr int kFlushEverySteps = 256;   // K: steps between flushes of the time series
+  static constexpr double kFlushEveryWallSeconds = 2.0;   // and at least this often: a kill loses at most ~2 s
 
   // Creates out_dir, the CSV (unless OutputSettings::csv_file is empty) and the HDF5 result (unless
   // hdf5_file is empty) with the root attributes; `threads` is recorded as the run's thread count.
   ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads);
+  // Continues the files of a run in out_dir from the position `resume` holds (written by saveState).
+  // Throws InputError naming the file when they are missing or shorter than the checkpoint says.
+  ResultWriter(const Scenario& scenario, const std::string& out_dir, int threads, StateReader& resume);
   ~ResultWriter();   // close(), never throws
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
@@ -108,6 +119,7 @@ class ResultWriter {
   void writeSummary(const RunSummary& summary);           // /summary attributes, then flush
   void flush();                                           // buffered rows to HDF5, H5Fflush, CSV fflush
   void close();                                           // flush, final XDMF, close files; idempotent
+  void saveState(StateWriter& out);                       // flush, then the position of every file
 
   std::string csvPath() const { return csv_path_; }      // "" when there is no CSV
   std::string hdf5Path() const { return hdf5_path_; }    // "" when there is no HDF5
@@ -115,7 +127,10 @@ class ResultWriter {
   std::int64_t stepsWritten() const { return steps_written_; }
 
  private:
+  void openFiles(const std::string& out_dir, std::int64_t csv_resume_bytes);
+  void writeRootAttributes(int threads);
   void createTimeSeries();
+  void truncateTo(StateReader& resume);
   void appendPending();
 
   Scenario scenario_;   // copy: the output settings and the source path outlive the caller's object
@@ -126,8 +141,11 @@ class ResultWriter {
   std::vector<StepRecord> pending_steps_;
   std::vector<FractureEvent> pending_events_;
   std::uint64_t event_children_total_ = 0;
+  std::uint64_t events_written_ = 0;
   std::int64_t steps_written_ = 0;
+  std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
   bool vessel_written_ = false;
+  bool resuming_ = false;   // the files exist and are continued
   bool closed_ = false;
 };
 

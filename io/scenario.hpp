@@ -185,6 +185,11 @@ struct OutputSettings {
   std::vector<std::string> channels;           // empty: all (contact_load, joint_load, hull_load, thrust, pose, velocity, rpy_rates)
   int snapshot_interval_steps = 10;            // floe snapshots every N steps; 0: none
   int console_interval_steps = 0;              // 0: about every 1 % of the run
+  // Checkpoints (docs/output.md "Checkpoints"): written into the output folder every interval of wall time
+  // and/or simulated time, and when the run is stopped by SIGINT/SIGTERM. Empty file name: none at all.
+  std::string checkpoint_file = "checkpoint.ckpt";
+  double checkpoint_interval_wall_s = 1800;    // 0: not by wall time
+  double checkpoint_interval_sim_s = 0;        // 0: not by simulated time
 };
 
 struct Scenario {

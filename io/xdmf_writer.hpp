@@ -7,6 +7,7 @@
 // through a temporary file and a rename), so it matches the HDF5 file of a run that stops early.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace icetank {
@@ -29,6 +30,8 @@ class XdmfWriter {
   XdmfWriter(std::string path, std::string h5_file_name);
   void add(const XdmfSnapshotEntry& entry);   // records a snapshot and rewrites the file
   void write() const;                          // writes the whole file (tmp + rename)
+  // Replaces the entries without writing (a restarted run: the snapshots its checkpoint knows).
+  void setEntries(std::vector<XdmfSnapshotEntry> entries) { entries_ = std::move(entries); }
   const std::vector<XdmfSnapshotEntry>& entries() const { return entries_; }
 
  private:

@@ -7,6 +7,7 @@ add_library(icetank_kernels STATIC
   geometry/triangle_mesh.cpp
   world/floes.cpp
   world/rigid_body.cpp
+  world/world_state.cpp
 )
 target_link_libraries(icetank_kernels
   PUBLIC icetank_options icetank_kokkos Eigen3::Eigen TBB::tbb

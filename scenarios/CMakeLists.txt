@@ -22,6 +22,7 @@ add_library(icetank_scenarios STATIC
   reference_speed.cpp
   scene_builder.cpp
   simulation.cpp
+  simulation_checkpoint.cpp
 )
 target_link_libraries(icetank_scenarios PUBLIC icetank_io icetank_fracture CGAL::CGAL PRIVATE icetank_warnings)
 # Parametric hull meshes (fluid mesh + convex collision pieces).

@@ -8,10 +8,13 @@
 #include "io/result_writer.hpp"
 #include "kernels/external_loads.hpp"
 #include "kernels/integrate.hpp"
+#include "kernels/math/fnv_hash.hpp"
 #include "kernels/math/orientation.hpp"
 #include "kernels/parallel.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/reference_speed.hpp"
+#include "scenarios/simulation_checkpoint.hpp"
+#include "scenarios/simulation_stages.hpp"
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
 #include "solver/contact_solver.hpp"
@@ -34,32 +37,12 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 enum Stage { kLoads = 0, kBroad, kNarrow, kCrushing, kSolve, kIntegrate, kFracture, kOutput };
 }  // namespace
 
-// The objects of the stages; they keep buffers and caches from step to step.
-struct Simulation::Stages {
-  World world;
-  BroadPhase broad;
-  NarrowPhase narrow;
-  ContactCache cache;
-  ContactBuffers contacts;
-  std::vector<BodyPair> pairs;
-  std::unique_ptr<CrushingConstraint> crushing;
-  HullRegions hull_regions;   // fixed in the vessel's body frame (from the initial water line)
-  CrushingPatches patches;
-  ContactSolver solver;
-  SolverSettings solver_settings;
-  std::vector<PrismaticJoint> joints;
-  FractureSettings fracture_settings;
-  std::optional<MooringSpread> mooring;
-  std::unique_ptr<ResultWriter> writer;
-  double towed_distance_m = 0;
-  Eigen::Vector3d current0_mps = Eigen::Vector3d::Zero();
-  std::int64_t fractures_total = 0;
-};
 
 Simulation::Simulation(const Scenario& scenario, const SimulationOptions& options)
     : scenario_(scenario), options_(options), stages_(std::make_unique<Stages>()) {
   Stages& s = *stages_;
   s.world = buildWorld(scenario_, info_);
+  scenario_fingerprint_ = sceneFingerprint(scenario_, s.world);
   World& w = s.world;
   const SimulationType& type = scenario_.scene.type;
   steps_total_ = options_.steps >= 0 ? options_.steps : scenario_.simulation.steps;
@@ -86,12 +69,19 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
                  scenario_.scene.type.towing.speed_mps + scenario_.scene.vessel.initial_velocity_mps.norm();
   speed_limit_mps_ = std::max(20.0, 50.0 * v_ref);
 
-  if (options_.write_output) {
-    const std::string dir = options_.output_directory.empty() ? scenario_.output.directory : options_.output_directory;
+  output_directory_ = options_.output_directory.empty() ? scenario_.output.directory : options_.output_directory;
+  checkpoint_every_wall_s_ = options_.checkpoint_interval_wall_s >= 0 ? options_.checkpoint_interval_wall_s
+                                                                      : scenario_.output.checkpoint_interval_wall_s;
+  checkpoint_every_sim_s_ = options_.checkpoint_interval_sim_s >= 0 ? options_.checkpoint_interval_sim_s
+                                                                    : scenario_.output.checkpoint_interval_sim_s;
+  if (options_.restart) {
+    loadState(*options_.restart);   // the World, the stages' caches and counters, then the output files
+  } else if (options_.write_output) {
     const int threads = Runtime::instance() ? Runtime::instance()->threads() : 1;
-    s.writer = std::make_unique<ResultWriter>(scenario_, dir, threads);
+    s.writer = std::make_unique<ResultWriter>(scenario_, output_directory_, threads);
     s.writer->writeSnapshot(w);   // the initial field, step 0
   }
+  next_checkpoint_sim_s_ = w.time_s + checkpoint_every_sim_s_;
 }
 
 Simulation::~Simulation() {
@@ -358,16 +348,14 @@ void Simulation::run(const std::function<void(std::int64_t, std::int64_t)>& prog
     if (stop && *stop) break;
     step();
     if (progress) progress(stages_->world.step, steps_total_);
+    if (stages_->world.step < steps_total_) checkpointIfDue();
   }
 }
 
 std::uint64_t Simulation::stateHash() const {
   const World& w = stages_->world;
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
+  Fnv1a64 hash;
+  auto mix = [&](const void* data, std::size_t n) { hash.mix(data, n); };
   const std::int64_t n = w.floes.size();
   mix(&n, sizeof n);
   for (std::int64_t i = 0; i < n; ++i) {
@@ -382,7 +370,7 @@ std::uint64_t Simulation::stateHash() const {
     mix(b.velocity_mps.data(), 3 * sizeof(double));
     mix(b.orientation.coeffs().data(), 4 * sizeof(double));
   }
-  return h;
+  return hash.value;
 }
 
 }  // namespace icetank

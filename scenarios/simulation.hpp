@@ -12,12 +12,14 @@
 //
 // This is also the embedding API (find_package(icetank)): load a scenario, attach a controller or set thrust,
 // step, read state and loads.
+#include "io/checkpoint_file.hpp"
 #include "io/scenario.hpp"
 #include "io/step_record.hpp"
 #include "kernels/world/world.hpp"
 #include "scenarios/scene_builder.hpp"
 #include "scenarios/vessel_control/controller.hpp"
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -35,9 +37,15 @@ class SimulationDiverged : public std::runtime_error {
 };
 
 struct SimulationOptions {
-  std::string output_directory;   // "" : the scenario's <output><directory>
+  std::string output_directory;   // "" : the scenario's <output><directory> (on restart: the checkpointed run's)
   bool write_output = true;       // false: no CSV/HDF5 (tests, embedding, benchmarks)
-  std::int64_t steps = -1;        // -1: the scenario's
+  std::int64_t steps = -1;        // -1: the scenario's (on restart: the checkpointed run's)
+  // Continue from this checkpoint (scenarios/simulation_checkpoint.hpp). The scenario must be the one it
+  // was written for (checkpointScenario gives it); the output files of that run are continued.
+  std::shared_ptr<const Checkpoint> restart;
+  std::string restart_path;                 // the checkpoint's file, for messages
+  double checkpoint_interval_wall_s = -1;   // -1: the scenario's <checkpoint_interval_wall_s>; 0: none
+  double checkpoint_interval_sim_s = -1;    // -1: the scenario's <checkpoint_interval_sim_s>; 0: none
 };
 
 class Simulation {
@@ -50,9 +58,20 @@ class Simulation {
   // Advances one time step. Throws SimulationDiverged when the state blows up.
   void step();
   // Runs the remaining steps; `progress(step, steps)` is called after each one (may be empty).
-  // `stop_requested` lets a signal handler end the run early with a readable output.
+  // `stop_requested` lets a signal handler end the run early with a readable output. Checkpoints are written
+  // at the intervals of the options or the scenario.
   void run(const std::function<void(std::int64_t, std::int64_t)>& progress = {},
            const volatile bool* stop_requested = nullptr);
+  // Writes a checkpoint of the current state (between steps) to checkpointPath(), atomically; flushes the
+  // output first so that the checkpoint and the files agree. Returns false, with the reason in `why_not`,
+  // when none can be written (no checkpoint file configured, no output, a controller that cannot be saved).
+  bool writeCheckpoint(std::string* why_not = nullptr);
+  std::string checkpointPath() const;   // "" when the scenario has no <checkpoint_file> or there is no output
+  std::int64_t checkpointsWritten() const { return checkpoints_written_; }
+  double lastCheckpointSeconds() const { return last_checkpoint_s_; }   // wall time of the last write [s]
+  std::uint64_t lastCheckpointBytes() const { return last_checkpoint_bytes_; }   // of the state payload
+  // Why the periodic checkpoints stopped ("" while they work): they never end a run.
+  const std::string& checkpointProblem() const { return checkpoint_problem_; }
   // Ends the output (flushes and closes files). Called by the destructor too.
   void finish();
 
@@ -82,6 +101,9 @@ class Simulation {
   void applyExternalLoads(double dt);
   void recordVesselChannels();
   void checkDivergence();
+  std::vector<unsigned char> saveState();
+  void loadState(const Checkpoint& checkpoint);
+  void checkpointIfDue();
 
   Scenario scenario_;
   SimulationOptions options_;
@@ -96,6 +118,15 @@ class Simulation {
   std::array<double, 8> stage_total_s_{};
   double speed_limit_mps_ = 50;
   bool finished_ = false;
+  std::string output_directory_;              // where the files (and checkpoints) go
+  std::uint64_t scenario_fingerprint_ = 0;    // of the scenario text and the World it built (at step 0)
+  double checkpoint_every_wall_s_ = 0, checkpoint_every_sim_s_ = 0;
+  double next_checkpoint_sim_s_ = 0;
+  std::chrono::steady_clock::time_point last_checkpoint_wall_ = std::chrono::steady_clock::now();
+  std::int64_t checkpoints_written_ = 0;
+  double last_checkpoint_s_ = 0;
+  std::uint64_t last_checkpoint_bytes_ = 0;
+  std::string checkpoint_problem_;
 };
 
 }  // namespace icetank

@@ -106,6 +106,9 @@ class ContactSolver {
 
   // The colouring of the last solve (tests, statistics).
   const Colouring& colouring() const { return colouring_; }
+  // Checkpoints: what the solver keeps from step to step (the persistent colours).
+  void saveState(StateWriter& out) const { graph_.saveState(out); }
+  void loadState(StateReader& in) { graph_.loadState(in); }
   const ColouringInput& colouringInput() const { return colouring_input_; }
 
  private:

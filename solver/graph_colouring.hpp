@@ -13,6 +13,8 @@
 // keeps its colours from step to step. Pairs are named by stable keys (floe ids, rigid indices), not by
 // current indices, so fracture and compaction do not scramble them. Everything is serial and in manifold
 // order: the colouring is the same at any thread count.
+#include "kernels/state_stream.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -53,6 +55,15 @@ class GraphColouring {
   void colour(const ColouringInput& in, bool persistent, Colouring& out);
   // Forgets the colours of the previous step.
   void reset() { previous_.clear(); }
+  // Checkpoints: the colours kept from the last step (they set the sweep order, hence the bits).
+  void saveState(StateWriter& out) const {
+    out.section("graph_colouring");
+    out.putVector(previous_);
+  }
+  void loadState(StateReader& in) {
+    in.section("graph_colouring");
+    previous_ = in.getVector<PairColour>();
+  }
 
  private:
   struct PairColour {

@@ -34,15 +34,47 @@ void growTo(V& v, std::int64_t n) {
   if (static_cast<std::int64_t>(v.extent(0)) < n) Kokkos::resize(v, static_cast<std::size_t>(n));
 }
 
-// Calls f(view) for every column that has one row per floe.
-template <class F>
-void forEachFloeColumn(FloeBuffers& b, F&& f) {
+// Calls f(view) for every column that has one row per floe (B: FloeBuffers, const or not).
+template <class B, class F>
+void forEachFloeColumn(B& b, F&& f) {
   f(b.position_m); f(b.orientation); f(b.velocity_mps); f(b.angular_velocity_radps);
   f(b.inv_mass_perkg); f(b.inv_inertia_body_perkgm2); f(b.aabb_min_m); f(b.aabb_max_m);
   f(b.force_N); f(b.torque_Nm);
   f(b.thickness_m); f(b.area_m2); f(b.mass_kg); f(b.sigma_f_Pa); f(b.sigma_c_Pa); f(b.bounding_radius_m);
   f(b.waterplane_moments);
   f(b.material); f(b.generation); f(b.flags); f(b.id); f(b.parent_id); f(b.birth_time_s);
+}
+
+// The first `rows` rows of a column as one flat array (row-major), through a host copy so that a device
+// build saves the same bytes.
+template <class V>
+void putRows(StateWriter& out, const V& v, std::int64_t rows) {
+  const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  using T = typename V::non_const_value_type;
+  const std::size_t cols = V::rank == 1 ? 1 : v.extent(1);
+  std::vector<T> flat(static_cast<std::size_t>(rows) * cols);
+  for (std::int64_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c) {
+      if constexpr (V::rank == 1) flat[static_cast<std::size_t>(r)] = host(r);
+      else flat[static_cast<std::size_t>(r) * cols + c] = host(r, c);
+    }
+  out.putVector(flat);
+}
+
+template <class V>
+void getRows(StateReader& in, V& v, std::int64_t rows) {
+  growTo(v, rows);
+  using T = typename V::non_const_value_type;
+  const std::size_t cols = V::rank == 1 ? 1 : v.extent(1);
+  std::vector<T> flat(static_cast<std::size_t>(rows) * cols);
+  in.getArray(flat.data(), flat.size());
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  for (std::int64_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c) {
+      if constexpr (V::rank == 1) host(r) = flat[static_cast<std::size_t>(r)];
+      else host(r, c) = flat[static_cast<std::size_t>(r) * cols + c];
+    }
+  Kokkos::deep_copy(v, host);
 }
 
 Eigen::Vector2d toBody(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double cos_t, double sin_t) {
@@ -250,6 +282,50 @@ double FloeBuffers::bytesPerFloe() const {
   bytes += static_cast<double>(vertices_m.span() * sizeof(double) + piece_vertices_m.span() * sizeof(double));
   bytes += static_cast<double>((vertex_offset.span() + piece_offset.span() + piece_vertex_offset.span()) * sizeof(std::uint32_t));
   return bytes / static_cast<double>(count_);
+}
+
+void FloeBuffers::saveState(StateWriter& out) const {
+  out.section("floes");
+  out.put(count_);
+  out.put(next_id_);
+  const std::int64_t n = count_;
+  forEachFloeColumn(*this, [&](const auto& v) { putRows(out, v, n); });
+  putRows(out, vertex_offset, n + 1);
+  putRows(out, piece_offset, n + 1);
+  const auto piece_offset_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), piece_offset);
+  const auto vertex_offset_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vertex_offset);
+  const std::int64_t pieces = piece_offset_host(n);
+  putRows(out, piece_vertex_offset, pieces + 1);
+  const auto pvo_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), piece_vertex_offset);
+  putRows(out, vertices_m, vertex_offset_host(n));
+  putRows(out, piece_vertices_m, pvo_host(pieces));
+}
+
+void FloeBuffers::loadState(StateReader& in) {
+  in.section("floes");
+  const std::int64_t n = in.get<std::int64_t>();
+  const FloeId next = in.get<FloeId>();
+  if (n < 0 || n > (std::int64_t(1) << 32)) in.fail("floe count " + std::to_string(n) + " is out of range");
+  reserveFloes(n);
+  forEachFloeColumn(*this, [&](auto& v) { getRows(in, v, n); });
+  getRows(in, vertex_offset, n + 1);
+  getRows(in, piece_offset, n + 1);
+  const auto piece_offset_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), piece_offset);
+  const auto vertex_offset_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vertex_offset);
+  // The offsets must be non-decreasing from 0, or the outline reads below would index out of range.
+  for (std::int64_t i = 0; i < n; ++i)
+    if (vertex_offset_host(i + 1) < vertex_offset_host(i) || piece_offset_host(i + 1) < piece_offset_host(i))
+      in.fail("the outline offsets of floe " + std::to_string(i) + " decrease");
+  if ((vertex_offset_host(0) != 0 || piece_offset_host(0) != 0)) in.fail("the offsets do not start at 0");
+  const std::int64_t pieces = piece_offset_host(n);
+  getRows(in, piece_vertex_offset, pieces + 1);
+  const auto pvo_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), piece_vertex_offset);
+  for (std::int64_t k = 0; k < pieces; ++k)
+    if (pvo_host(k + 1) < pvo_host(k)) in.fail("the piece offsets of piece " + std::to_string(k) + " decrease");
+  getRows(in, vertices_m, vertex_offset_host(n));
+  getRows(in, piece_vertices_m, pvo_host(pieces));
+  count_ = n;
+  next_id_ = next;
 }
 
 }  // namespace icetank

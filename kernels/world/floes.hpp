@@ -13,6 +13,7 @@
 // Floes are added and removed only in batches (applyBatch): removals and appends of one step happen in one
 // compaction pass in a fixed order, and stable ids survive it.
 #include "kernels/buffer.hpp"
+#include "kernels/state_stream.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -118,6 +119,12 @@ struct FloeBuffers {
 
   // Bytes of all buffers per floe currently held (for the performance figures).
   double bytesPerFloe() const;
+
+  // Checkpoints (kernels/state_stream.hpp): every column of every floe, the outline and piece buffers and
+  // the next id, bit for bit. loadState replaces the whole content; a stream that does not hold a
+  // consistent set of floes is a StateStreamError.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
  private:
   void reserveFloes(std::int64_t n);

@@ -4,6 +4,8 @@
 // loads; the controller returns surge, sway and yaw loads in the vessel frame, which are added to the other
 // external loads (Sec. 5.3). The built-in DP controller (dp_controller.hpp) and user controllers of embedding
 // programs implement it. Called once per step, outside any kernel, so a virtual call is fine here.
+#include "kernels/state_stream.hpp"
+
 #include <Eigen/Core>
 
 namespace icetank {
@@ -31,6 +33,11 @@ class VesselController {
   virtual ~VesselController() = default;
   // Called at the start of every step with the state at the end of the previous one.
   virtual ThrustCommand update(const VesselMeasurement& m, double dt_s) = 0;
+  // Checkpoints (docs/output.md): a controller saves the state it keeps between updates (integrators,
+  // filters) and returns true. The default returns false: a run with such a controller writes no
+  // checkpoint and says so, because a restart could not continue it exactly.
+  virtual bool saveState(StateWriter& /*out*/) const { return false; }
+  virtual void loadState(StateReader& in) { in.fail("this controller cannot be restored from a checkpoint"); }
 };
 
 }  // namespace icetank

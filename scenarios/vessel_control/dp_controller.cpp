@@ -1,6 +1,7 @@
 #include "scenarios/vessel_control/dp_controller.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace icetank {
@@ -46,6 +47,24 @@ ThrustCommand DpController::update(const VesselMeasurement& m, double dt) {
     if (!saturated || err[k] * u[k] < 0) integral_[k] += dt * err[k];
   }
   return {u.x(), u.y(), u.z()};
+}
+
+namespace {
+std::array<double, 3> plain(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eigen(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+}  // namespace
+
+bool DpController::saveState(StateWriter& out) const {
+  out.section("dp_controller");
+  out.put(static_cast<std::uint8_t>(started_ ? 1 : 0));
+  for (const Eigen::Vector3d* v : {&spec_.setpoint, &ref_, &ref_rate_, &integral_}) out.put(plain(*v));
+  return true;
+}
+
+void DpController::loadState(StateReader& in) {
+  in.section("dp_controller");
+  started_ = in.get<std::uint8_t>() != 0;
+  for (Eigen::Vector3d* v : {&spec_.setpoint, &ref_, &ref_rate_, &integral_}) *v = eigen(in.get<std::array<double, 3>>());
 }
 
 }  // namespace icetank

@@ -14,6 +14,8 @@ class DpController final : public VesselController {
   // Moves the set-point (x [m], y [m], heading [rad]); the reference filter makes the transition smooth.
   void setSetpoint(const Eigen::Vector3d& setpoint) { spec_.setpoint = setpoint; }
   const Eigen::Vector3d& reference() const { return ref_; }
+  bool saveState(StateWriter& out) const override;
+  void loadState(StateReader& in) override;
 
  private:
   DpSpec spec_;
