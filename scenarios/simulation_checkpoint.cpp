@@ -206,10 +206,13 @@ void Simulation::checkpointIfDue() {
   const bool by_wall = checkpoint_every_wall_s_ > 0 &&
                        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall_).count() >=
                            checkpoint_every_wall_s_;
-  const bool by_sim = checkpoint_every_sim_s_ > 0 && stages_->world.time_s >= next_checkpoint_sim_s_;
+  // The clock is a sum of time steps, so it passes 5 s at 4.99999...: half a step of slack keeps the
+  // checkpoints on the steps an engineer expects (every 500 steps of 0.01 s for 5 s).
+  const double now_s = stages_->world.time_s + 0.5 * scenario_.simulation.time_step_s;
+  const bool by_sim = checkpoint_every_sim_s_ > 0 && now_s >= next_checkpoint_sim_s_;
   if (!by_wall && !by_sim) return;
   if (by_sim)
-    while (next_checkpoint_sim_s_ <= stages_->world.time_s) next_checkpoint_sim_s_ += checkpoint_every_sim_s_;
+    while (next_checkpoint_sim_s_ <= now_s) next_checkpoint_sim_s_ += checkpoint_every_sim_s_;
   // A checkpoint that cannot be written does not end the run: it is reported once and not tried again.
   if (!writeCheckpoint(&checkpoint_problem_)) checkpoint_every_wall_s_ = checkpoint_every_sim_s_ = 0;
 }

@@ -27,3 +27,8 @@ set_tests_properties(view_server.attacks PROPERTIES TIMEOUT 120)
 add_test(NAME check_cli.refuses_what_run_refuses
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.sh $<TARGET_FILE:icetank>)
 set_tests_properties(check_cli.refuses_what_run_refuses PROPERTIES TIMEOUT 300)
+# Long runs survive (issue 16): SIGKILL and restart give the uninterrupted hash and every step once; a reader
+# (Debian's h5py) sees a running result grow; SIGTERM/SIGINT checkpoint and exit 143/130.
+add_test(NAME checkpoint.kill_and_restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_kill_test.py
+         $<TARGET_FILE:icetank> ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_work)
+set_tests_properties(checkpoint.kill_and_restart PROPERTIES TIMEOUT 600)

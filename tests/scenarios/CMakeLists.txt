@@ -20,3 +20,5 @@ icetank_add_test_suite(test_crushing_end_to_end SOURCES test_crushing_end_to_end
 icetank_add_test_suite(test_floe_list_validation SOURCES test_floe_list_validation.cpp LIBS icetank_scenarios)
 # `icetank check` refuses what `run` refuses (issue 15): one set-up pass, mutated inputs.
 icetank_add_test_suite(test_check_matches_run SOURCES test_check_matches_run.cpp LIBS icetank_library)
+# Checkpoint and restart (issue 16): restarted runs end in the uninterrupted run's bits; bad checkpoints refused.
+icetank_add_test_suite(test_checkpoint_restart SOURCES test_checkpoint_restart.cpp LIBS icetank_library)
