@@ -15,6 +15,7 @@
 #include "scenarios/sweep/sweep_summary.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +25,22 @@
 namespace icetank::cli {
 
 namespace {
+
+// SIGTERM (a job's wall-time limit, scancel) and SIGINT (Ctrl-C) end the sweep cleanly: cut runs write a
+// checkpoint and resume when the sweep is started again. No SA_RESTART, so waitpid wakes up at once.
+volatile bool g_stop = false;
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onSweepStopSignal(int sig) {
+  g_signal = sig;
+  g_stop = true;
+}
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onSweepStopSignal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGTERM, &sa, nullptr);
+  ::sigaction(SIGINT, &sa, nullptr);
+}
 
 constexpr std::int64_t kMaxJobs = 4096;   // child processes at a time; far beyond any one machine's cores
 constexpr std::int64_t kMaxTask = std::numeric_limits<std::int64_t>::max();   // run indices are int64
@@ -91,6 +108,7 @@ int sweepCommand(const Args& args) {
   const auto R = static_cast<std::int64_t>(plan.runs.size());
   const int tpr = plan.description.threads_per_run;
   Runtime runtime(tpr);
+  installStopHandlers();
 
   if (dry_run) {
     std::cout << "sweep " << sweep_file << ": " << R << " run(s) of " << plan.description.base << "\n";
@@ -109,7 +127,11 @@ int sweepCommand(const Args& args) {
       if (!quiet) std::cout << "sweep: run " << task << " is complete already; nothing to do\n";
       return 0;
     }
-    const SweepRunOutcome o = executeSweepRun(plan, task, out_dir, quiet);
+    const SweepRunOutcome o = executeSweepRun(plan, task, out_dir, quiet, &g_stop);
+    if (o.interrupted) {
+      if (!quiet) std::cout << "sweep: run " << task << " " << o.error << "; run the same command to resume it\n";
+      return 128 + static_cast<int>(g_signal);
+    }
     return o.ok ? 0 : 1;
   }
 
@@ -158,6 +180,7 @@ int sweepCommand(const Args& args) {
       lo.out_dir = out_dir;
       lo.jobs = j;
       lo.quiet = quiet;
+      lo.stop = &g_stop;
       runSweepLocally(pending, lo);
     }
   }
@@ -165,6 +188,11 @@ int sweepCommand(const Args& args) {
   const SweepSummaryCounts c = writeSweepSummary(plan, out_dir);
   std::cout << "sweep: " << c.ok << " ok, " << c.failed << " failed, " << c.not_run << " not run; summary in "
             << (std::filesystem::path(out_dir) / "summary.h5").string() << " and summary.csv\n";
+  if (g_stop) {
+    std::cout << "sweep: stopped by signal " << g_signal << "; the runs it cut have checkpoints and resume when the "
+              << "same command is run again\n";
+    return 128 + static_cast<int>(g_signal);
+  }
   return c.failed > 0 || c.not_run > 0 ? 1 : 0;
 }
 

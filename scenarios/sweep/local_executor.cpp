@@ -2,6 +2,7 @@
 #include "scenarios/sweep/local_executor.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -69,8 +70,15 @@ std::vector<SweepRunOutcome> runSweepLocally(const std::vector<std::int64_t>& in
   std::map<pid_t, std::int64_t> running;
   std::map<std::int64_t, SweepRunOutcome> done;
   std::size_t next = 0;
-  while (next < indices.size() || !running.empty()) {
-    while (next < indices.size() && static_cast<int>(running.size()) < jobs) {
+  bool forwarded = false;
+  auto stopping = [&] { return o.stop && *o.stop; };
+  while ((next < indices.size() && !stopping()) || !running.empty()) {
+    if (stopping() && !forwarded) {
+      // The children may not have had the signal themselves (a `kill` of this process alone).
+      for (const auto& r : running) ::kill(r.first, SIGTERM);
+      forwarded = true;
+    }
+    while (!stopping() && next < indices.size() && static_cast<int>(running.size()) < jobs) {
       const std::int64_t index = indices[next++];
       clearSweepRunMarkers(o.out_dir, index);
       running[spawnRun(exe, o, index)] = index;
@@ -86,6 +94,12 @@ std::vector<SweepRunOutcome> runSweepLocally(const std::vector<std::int64_t>& in
     if (it == running.end()) continue;   // not one of ours
     const std::int64_t index = it->second;
     running.erase(it);
+    const bool stopped_by_signal = WIFEXITED(status) && WEXITSTATUS(status) > 128;
+    if (stopped_by_signal && sweepRunState(o.out_dir, index) == SweepRunState::Pending) {
+      if (!o.quiet) std::cout << "sweep: run " << index << " stopped with a checkpoint; it resumes next time\n" << std::flush;
+      done[index] = readSweepRunOutcome(o.out_dir, index);
+      continue;
+    }
     if (sweepRunState(o.out_dir, index) == SweepRunState::Pending)
       markSweepRunFailed(o.out_dir, index, describeExit(status) + " without a result (see " +
                                                sweepRunFolderName(index) + "/log.txt)",

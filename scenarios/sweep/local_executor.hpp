@@ -17,6 +17,9 @@ struct LocalSweepOptions {
   std::string out_dir;
   int jobs = 1;              // runs at a time (>= 1)
   bool quiet = false;        // no per-run start/end lines
+  // Set by a signal handler (SIGTERM of a job's time limit, Ctrl-C): no new run is started, the running
+  // ones get SIGTERM and end with a checkpoint, and stay pending so that the next sweep resumes them.
+  const volatile bool* stop = nullptr;
 };
 
 // Runs `indices` (ascending) and returns their outcomes in the same order.

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace icetank {
@@ -41,6 +42,26 @@ std::string wallText(double wall_time_s) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f\n", wall_time_s);
   return buf;
+}
+
+// The run continued from its checkpoint, or null when it has none that fits (then it starts from scratch and
+// the unusable checkpoint is overwritten by the first new one).
+std::unique_ptr<Simulation> resumeFromCheckpoint(const Scenario& scenario, SimulationOptions options,
+                                                 const fs::path& dir, std::int64_t index, bool quiet) {
+  const fs::path checkpoint = dir / (scenario.output.checkpoint_file.empty() ? "-" : scenario.output.checkpoint_file);
+  if (scenario.output.checkpoint_file.empty() || !fs::exists(checkpoint)) return nullptr;
+  try {
+    options.restart = std::make_shared<const Checkpoint>(readCheckpointFile(checkpoint.string()));
+    options.restart_path = checkpoint.string();
+    auto sim = std::make_unique<Simulation>(scenario, options);
+    // Said even when quiet: a child's console is its log.txt, and the log should say where the run went on.
+    std::cout << "sweep: run " << index << ": resumed from " << checkpoint.string() << " at step " << sim->stepsDone()
+              << "\n" << std::flush;
+    return sim;
+  } catch (const InputError& e) {
+    if (!quiet) std::cout << "sweep: run " << index << ": starting from scratch: " << e.what() << "\n" << std::flush;
+    return nullptr;
+  }
 }
 
 }  // namespace
@@ -93,7 +114,8 @@ void markSweepRunFailed(const std::string& out_dir, std::int64_t index, const st
   writeFileAtomically(dir / "FAILED", message + "\n");
 }
 
-SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const std::string& out_dir, bool quiet) {
+SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const std::string& out_dir, bool quiet,
+                                const volatile bool* stop) {
   SweepRunOutcome outcome;
   outcome.index = index;
   const fs::path dir = sweepRunDirectory(out_dir, index);
@@ -115,14 +137,24 @@ SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const
     options.output_directory = dir.string();
     options.write_output = true;
     options.steps = plan.description.steps;
-    {
-      Simulation sim(scenario, options);
-      if (!quiet)
-        std::cout << "sweep: run " << index << ": " << sim.stepsTotal() << " steps into " << dir.string() << "\n"
-                  << std::flush;
-      sim.run();
-      sim.finish();
-    }   // the result is closed here, before DONE
+    std::unique_ptr<Simulation> sim = resumeFromCheckpoint(scenario, options, dir, index, quiet);
+    if (!sim) sim = std::make_unique<Simulation>(scenario, options);
+    if (!quiet)
+      std::cout << "sweep: run " << index << ": " << sim->stepsTotal() << " steps into " << dir.string()
+                << (sim->stepsDone() > 0 ? " from step " + std::to_string(sim->stepsDone()) : std::string()) << "\n"
+                << std::flush;
+    sim->run({}, stop);
+    if (sim->stepsDone() < sim->stepsTotal()) {   // stopped by a signal: save the state, leave no marker
+      std::string why;
+      if (!sim->writeCheckpoint(&why)) throw std::runtime_error("stopped at step " + std::to_string(sim->stepsDone()) +
+                                                                " without a checkpoint: " + why);
+      outcome.interrupted = true;
+      outcome.error = "interrupted at step " + std::to_string(sim->stepsDone()) + "; checkpoint written";
+      sim.reset();
+      return outcome;
+    }
+    sim->finish();
+    sim.reset();   // the result is closed here, before DONE
     outcome.ok = true;
   } catch (const std::exception& e) {
     outcome.ok = false;
@@ -138,7 +170,7 @@ SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const
   } else {
     markSweepRunFailed(out_dir, index, outcome.error, outcome.wall_time_s);
   }
-  if (!quiet && !outcome.ok) std::cerr << "sweep: run " << index << " failed: " << outcome.error << "\n";
+  if (!quiet && !outcome.ok && !outcome.interrupted) std::cerr << "sweep: run " << index << " failed: " << outcome.error << "\n";
   return outcome;
 }
 

@@ -5,7 +5,9 @@
 //   DONE         written after the result is closed: the run is complete and is never run again
 //   FAILED       the error message (InputError, SimulationDiverged, any exception): the run is not retried
 //                unless the sweep is restarted with --retry-failed
-// A run folder with neither marker (a killed process, a Slurm time-out) is run again from scratch.
+// A run folder with neither marker (a killed process, a Slurm time-out) is run again: from its checkpoint
+// (OUT/run_NNNN/checkpoint.ckpt, written periodically and when the run is stopped by SIGTERM/SIGINT) when
+// it has one that fits the run, else from scratch.
 #include "scenarios/sweep/sweep_plan.hpp"
 
 #include <cstdint>
@@ -20,6 +22,7 @@ struct SweepRunOutcome {
   bool ok = false;
   std::string error;        // FAILED's text when !ok
   double wall_time_s = 0;   // of the run itself (NaN when unknown)
+  bool interrupted = false; // stopped by `stop` with a checkpoint written: no marker, it resumes next time
 };
 
 // OUT/run_NNNN.
@@ -30,8 +33,10 @@ SweepRunState sweepRunState(const std::string& out_dir, std::int64_t index);
 SweepRunOutcome readSweepRunOutcome(const std::string& out_dir, std::int64_t index);
 
 // Runs run `index` here with the description's threads_per_run (a Runtime must exist) and writes its markers.
-// Never throws for a failure of the run itself; `quiet` drops the per-run console lines.
-SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const std::string& out_dir, bool quiet);
+// Never throws for a failure of the run itself; `quiet` drops the per-run console lines. When `*stop` becomes
+// true (a signal handler) the run ends after its current step with a checkpoint and without a marker.
+SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const std::string& out_dir, bool quiet,
+                                const volatile bool* stop = nullptr);
 
 // Records a failure without running (a run rejected before start, a child process that died): writes
 // wall_time_s and FAILED with `message`.

@@ -2,7 +2,7 @@
 # Sweep end to end (docs/sweep.md): six short DP runs of tests/data/sweep/tiny_dp.xml give the same summary,
 # bit for bit except the wall times, run serially, two at a time, as Slurm-style tasks and under mpirun with
 # 2 and 3 ranks; the run given a negative thickness fails alone; a restarted sweep runs nothing again; bad
-# sweep descriptions stop before any run starts.
+# sweep descriptions stop before any run starts; a sweep cut by SIGTERM resumes its runs from checkpoints.
 # usage: test_sweep.sh ICETANK_BINARY DATA_DIR WORK_DIR
 set -u
 ICETANK=$1
@@ -85,6 +85,44 @@ if command -v mpirun > /dev/null 2>&1; then
 else
   echo "SKIPPED: mpirun not found, the MPI part of the sweep test did not run"
 fi
+
+# ---- a sweep cut by SIGTERM (a job's time limit) resumes its runs from their checkpoints (issue 16) ----
+ROOT="$(cd "$DATA/../../.." && pwd)"
+cat > "$WORK/resume.xml" <<XML
+<?xml version="1.0"?>
+<sweep>
+  <base>$ROOT/scenarios/xml/default.xml</base>
+  <parameter path="simulation/seed"><values>3 4</values></parameter>
+  <steps>2500</steps>
+  <threads_per_run>1</threads_per_run>
+</sweep>
+XML
+"$ICETANK" sweep "$WORK/resume.xml" --out "$WORK/resume_whole" --jobs 2 > "$WORK/resume_whole.log" 2>&1 ||
+  fail "uninterrupted resume sweep failed"
+"$ICETANK" sweep "$WORK/resume.xml" --out "$WORK/resume_cut" --jobs 2 > "$WORK/resume_cut.log" 2>&1 &
+sweep_pid=$!
+for _ in $(seq 1 600); do   # until both runs have written steps (at most 60 s)
+  [ -s "$WORK/resume_cut/run_0000/timeseries.csv" ] && [ -s "$WORK/resume_cut/run_0001/timeseries.csv" ] &&
+    [ "$(wc -l < "$WORK/resume_cut/run_0001/timeseries.csv")" -gt 300 ] && break
+  sleep 0.1
+done
+kill -TERM $sweep_pid
+wait $sweep_pid
+rc=$?
+if [ $rc -eq 143 ] && [ -f "$WORK/resume_cut/run_0000/checkpoint.ckpt" ] && [ -f "$WORK/resume_cut/run_0001/checkpoint.ckpt" ] &&
+   [ ! -f "$WORK/resume_cut/run_0000/DONE" ] && [ ! -f "$WORK/resume_cut/run_0001/FAILED" ]; then
+  pass "SIGTERM stops the sweep with exit 143, both runs checkpointed and pending"
+else
+  fail "SIGTERM'd sweep: exit $rc, folders: $(ls "$WORK/resume_cut"/run_000*)"; cat "$WORK/resume_cut.log"
+fi
+"$ICETANK" sweep "$WORK/resume.xml" --out "$WORK/resume_cut" --jobs 2 > "$WORK/resume_again.log" 2>&1 ||
+  fail "resumed sweep failed: $(cat "$WORK/resume_again.log")"
+if grep -q "resumed from .* at step" "$WORK/resume_cut/run_0000/log.txt" &&
+   grep -q "resumed from .* at step" "$WORK/resume_cut/run_0001/log.txt"; then
+  pass "the restarted sweep continued both runs from their checkpoints"
+else fail "runs did not resume from checkpoints: $(cat "$WORK/resume_cut"/run_000*/log.txt)"; fi
+if [ "$(rows "$WORK/resume_whole")" = "$(rows "$WORK/resume_cut")" ]; then pass "resumed sweep summary equals the uninterrupted one"
+else fail "resumed sweep summary differs"; diff <(rows "$WORK/resume_whole") <(rows "$WORK/resume_cut") | head; fi
 
 # ---- capability plot from the summary (Debian python3-h5py + matplotlib) ----
 if /usr/bin/python3 -c "import h5py, matplotlib" > /dev/null 2>&1; then
