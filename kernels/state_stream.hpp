@@ -91,6 +91,7 @@ class StateReader {
     return std::string(v.begin(), v.end());
   }
   bool atEnd() const { return pos_ == size_; }
+  std::size_t remaining() const { return size_ - pos_; }
   [[noreturn]] void fail(const std::string& problem) const {
     throw StateStreamError("in section '" + where_ + "' at byte " + std::to_string(pos_) + ": " + problem);
   }

@@ -63,9 +63,12 @@ void putRows(StateWriter& out, const V& v, std::int64_t rows) {
 
 template <class V>
 void getRows(StateReader& in, V& v, std::int64_t rows) {
-  growTo(v, rows);
   using T = typename V::non_const_value_type;
   const std::size_t cols = V::rank == 1 ? 1 : v.extent(1);
+  // A count taken from corrupt offsets must not size a buffer beyond what the stream can hold.
+  if (rows < 0 || static_cast<std::uint64_t>(rows) > in.remaining() / (cols * sizeof(T)))
+    in.fail(std::string(v.label()) + ": " + std::to_string(rows) + " rows do not fit the bytes left");
+  growTo(v, rows);
   std::vector<T> flat(static_cast<std::size_t>(rows) * cols);
   in.getArray(flat.data(), flat.size());
   auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
@@ -305,7 +308,10 @@ void FloeBuffers::loadState(StateReader& in) {
   in.section("floes");
   const std::int64_t n = in.get<std::int64_t>();
   const FloeId next = in.get<FloeId>();
-  if (n < 0 || n > (std::int64_t(1) << 32)) in.fail("floe count " + std::to_string(n) + " is out of range");
+  // Every floe stores well over 8 bytes, so a count above remaining / 8 is corrupt: refuse it before the
+  // buffers are sized for it.
+  if (n < 0 || static_cast<std::uint64_t>(n) > in.remaining() / 8)
+    in.fail("floe count " + std::to_string(n) + " does not fit the " + std::to_string(in.remaining()) + " bytes left");
   reserveFloes(n);
   forEachFloeColumn(*this, [&](auto& v) { getRows(in, v, n); });
   getRows(in, vertex_offset, n + 1);
