@@ -164,7 +164,7 @@ int sweepCommand(const Args& args) {
         std::cerr << "icetank sweep: started by mpirun, but this icetank was built without MPI\n";
         return 1;
       }
-      const auto outcomes = runSweepWithMpi(plan, pending, out_dir, quiet);
+      const auto outcomes = runSweepWithMpi(plan, pending, out_dir, quiet, &g_stop);
       if (!outcomes) return 0;   // ranks other than 0 are done
     } else {
       const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

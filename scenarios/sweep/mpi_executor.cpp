@@ -35,7 +35,7 @@ int mpiLauncherRank() {
 bool sweepMpiAvailable() { return false; }
 
 std::optional<std::vector<SweepRunOutcome>> runSweepWithMpi(const SweepPlan&, const std::vector<std::int64_t>&,
-                                                            const std::string&, bool) {
+                                                            const std::string&, bool, const volatile bool*) {
   throw std::runtime_error("this icetank was built without MPI; run the sweep without mpirun (--jobs J)");
 }
 
@@ -79,7 +79,7 @@ void coordinate(const std::vector<std::int64_t>& indices, int size, bool quiet) 
   }
 }
 
-void work(const SweepPlan& plan, const std::string& out_dir) {
+void work(const SweepPlan& plan, const std::string& out_dir, const volatile bool* stop) {
   std::int64_t msg[2] = {-1, 0};
   for (;;) {
     MPI_Send(msg, 2, MPI_INT64_T, 0, kTagResult, MPI_COMM_WORLD);
@@ -89,7 +89,7 @@ void work(const SweepPlan& plan, const std::string& out_dir) {
     MPI_Irecv(&index, 1, MPI_INT64_T, 0, kTagWork, MPI_COMM_WORLD, &req);
     politeWait(&req, &st);
     if (index < 0) return;
-    const SweepRunOutcome o = executeSweepRun(plan, index, out_dir, true);
+    const SweepRunOutcome o = executeSweepRun(plan, index, out_dir, true, stop);
     msg[0] = index;
     msg[1] = o.ok ? 0 : 1;
   }
@@ -99,7 +99,8 @@ void work(const SweepPlan& plan, const std::string& out_dir) {
 bool sweepMpiAvailable() { return true; }
 
 std::optional<std::vector<SweepRunOutcome>> runSweepWithMpi(const SweepPlan& plan, const std::vector<std::int64_t>& indices,
-                                                            const std::string& out_dir, bool quiet) {
+                                                            const std::string& out_dir, bool quiet,
+                                                            const volatile bool* stop) {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) MPI_Init(nullptr, nullptr);
@@ -109,11 +110,11 @@ std::optional<std::vector<SweepRunOutcome>> runSweepWithMpi(const SweepPlan& pla
   if (rank == 0 && !quiet)
     std::cout << "sweep: " << indices.size() << " run(s) on " << (size > 1 ? size - 1 : 1) << " MPI rank(s)\n" << std::flush;
   if (size == 1) {
-    for (std::int64_t i : indices) executeSweepRun(plan, i, out_dir, quiet);
+    for (std::int64_t i : indices) executeSweepRun(plan, i, out_dir, quiet, stop);
   } else if (rank == 0) {
     coordinate(indices, size, quiet);
   } else {
-    work(plan, out_dir);
+    work(plan, out_dir, stop);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   MPI_Finalize();

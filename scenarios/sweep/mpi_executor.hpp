@@ -22,8 +22,10 @@ int mpiLauncherRank();
 bool sweepMpiAvailable();
 
 // Initialises MPI, runs `indices` across the ranks, finalises MPI. Rank 0 gets the outcomes (ascending
-// index); the other ranks get nullopt. Throws std::runtime_error when MPI is not built in.
+// index); the other ranks get nullopt. Throws std::runtime_error when MPI is not built in. `stop` (a
+// signal handler's flag; mpirun forwards SIGTERM and SIGINT to the ranks) ends the runs with checkpoints.
 std::optional<std::vector<SweepRunOutcome>> runSweepWithMpi(const SweepPlan& plan, const std::vector<std::int64_t>& indices,
-                                                            const std::string& out_dir, bool quiet);
+                                                            const std::string& out_dir, bool quiet,
+                                                            const volatile bool* stop = nullptr);
 
 }  // namespace icetank

@@ -120,6 +120,11 @@ SweepRunOutcome executeSweepRun(const SweepPlan& plan, std::int64_t index, const
   outcome.index = index;
   const fs::path dir = sweepRunDirectory(out_dir, index);
   const auto t0 = std::chrono::steady_clock::now();
+  if (stop && *stop) {   // stopping: a run handed out now stays pending, untouched
+    outcome.interrupted = true;
+    outcome.error = "not started: the sweep is stopping";
+    return outcome;
+  }
   try {
     if (index < 0 || index >= static_cast<std::int64_t>(plan.runs.size()))
       throw std::out_of_range("run " + std::to_string(index) + " does not exist");
