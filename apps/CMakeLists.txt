@@ -18,3 +18,4 @@ target_link_libraries(icetank PRIVATE icetank_library icetank_warnings icetank_s
 if(TARGET MPI::MPI_CXX)
   target_link_libraries(icetank PRIVATE MPI::MPI_CXX)   # `icetank sweep` under mpirun (scenarios/sweep)
 endif()
+add_subdirectory(python)   # the Python module (pybind11), when its build dependencies are present

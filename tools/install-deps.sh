@@ -8,6 +8,7 @@ packages=(
   libhdf5-dev hdf5-tools catch2 libpugixml-dev libtinyobjloader-dev
   libopenmpi-dev openmpi-bin
   python3-h5py python3-matplotlib python3-numpy valgrind
+  pybind11-dev python3-dev   # the Python module (apps/python, docs/python.md)
   clang libclang-rt-14-dev   # tools/sanitize.sh and tools/fuzz.sh (ASan, UBSan, libFuzzer), run by CI
   chromium
 )
