@@ -2,7 +2,7 @@
 // `run` does (meshes, mass, ice field, every validation), short of stepping and writing output, and prints a
 // one-paragraph summary, or the first error (exit 1).
 #include "apps/commands.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"

@@ -2,7 +2,7 @@
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 #include "icetank_build_info.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/runtime.hpp"
 
 #include <iostream>

@@ -2,7 +2,7 @@
 // with per-stage timings, the wall-clock time and the ratio of simulated to wall time (Metrikin Sec. 6).
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"

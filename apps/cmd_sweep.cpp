@@ -4,8 +4,8 @@
 // run of a Slurm array task — and writes the summary (scenarios/sweep/).
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "io/input_error.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/input_error.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/sweep/local_executor.hpp"
 #include "scenarios/sweep/mpi_executor.hpp"

@@ -14,4 +14,4 @@ add_library(icetank_fracture STATIC
   fracture_batch.cpp
   sheet_loads.cpp
 )
-target_link_libraries(icetank_fracture PUBLIC icetank_solver icetank_io CGAL::CGAL PRIVATE icetank_warnings)
+target_link_libraries(icetank_fracture PUBLIC icetank_solver CGAL::CGAL PRIVATE icetank_warnings)

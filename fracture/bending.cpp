@@ -2,13 +2,13 @@
 
 #include "fracture/detail/cgal_polygons.hpp"
 #include "fracture/detail/crack_geometry.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <cmath>
 
 namespace icetank {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector2d stencilVertex(const Eigen::Vector2d& c, double theta, int n_wedges, double r, int i) {
   const double a = i * kPi / static_cast<double>(n_wedges);

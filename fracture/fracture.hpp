@@ -5,7 +5,7 @@
 // applyFractures changes the world in one compaction pass. Same history at any thread count: each candidate
 // writes only its own slot, random draws are counter-based (seed, step, floe id), collection is serial.
 #include "fracture/thresholds.hpp"
-#include "io/step_record.hpp"
+#include "kernels/types/step_record.hpp"
 #include "kernels/world/world.hpp"
 #include "solver/crushing_patches.hpp"
 

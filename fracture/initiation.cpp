@@ -1,13 +1,13 @@
 #include "fracture/initiation.hpp"
 
 #include "fracture/detail/crack_geometry.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <cmath>
 
 namespace icetank {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 CrackInitiation initiateCrack(const Polygon2& outline, const PatchLoad& load, const PlateProperties& plate,

@@ -1,12 +1,13 @@
 #include "fracture/plate_formulas.hpp"
 
+#include "kernels/math/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace icetank {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kEulerGamma = 0.5772;   // as PHYSICS.md §3 writes it
 }  // namespace
 

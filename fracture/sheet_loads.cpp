@@ -1,6 +1,7 @@
 #include "fracture/sheet_loads.hpp"
 
 #include "kernels/buffer.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace icetank {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Below this vertical component a contact pushes on the sheet's edge in its plane, which does not bend it.
 constexpr double kMinVerticalNormal = 0.05;
 // The limit is set this much above P_b so that a contact at its limit passes the fracture test's ">= sigma_f"

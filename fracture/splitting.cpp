@@ -1,6 +1,7 @@
 #include "fracture/splitting.hpp"
 
 #include "fracture/detail/crack_geometry.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace icetank {
 namespace fd = fracture_detail;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // The crack of one ray direction, or found = false.
 SplitCrack crackAlong(const Polygon2& poly, const Eigen::Vector2d& s, double angle, double guard,

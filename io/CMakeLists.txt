@@ -1,6 +1,5 @@
 # io/: scenario XML and OBJ meshes in; CSV, HDF5 and XDMF out. Each concept appends its sources below.
 add_library(icetank_io STATIC
-  input_error.cpp
   input_file.cpp
 )
 target_link_libraries(icetank_io PUBLIC icetank_kernels pugixml::pugixml tinyobjloader::tinyobjloader icetank_hdf5

@@ -2,7 +2,7 @@
 #include "io/checkpoint_file.hpp"
 
 #include "icetank_build_info.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
 #include "kernels/math/fnv_hash.hpp"
 #include "kernels/state_stream.hpp"

@@ -1,7 +1,7 @@
 // CSV output of Metrikin Sec. 6.1 (see csv_writer.hpp).
 #include "io/csv_writer.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -3,7 +3,7 @@
 // number of digits after the decimal point, all vectors in the world frame. The columns are time, step and
 // the components of the selected channel groups (OutputSettings::channels; empty selects all), in the
 // order of kCsvColumns. The header names each column with its unit, e.g. "contact_force_x [N]".
-#include "io/step_record.hpp"
+#include "kernels/types/step_record.hpp"
 
 #include <Eigen/Core>
 

@@ -3,7 +3,7 @@
 
 #include "io/detail/input_path.hpp"
 #include "io/detail/text_number.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
 #include "kernels/geometry/polygon.hpp"
 

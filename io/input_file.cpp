@@ -1,7 +1,7 @@
 // Bounded input file reading (io/input_file.hpp).
 #include "io/input_file.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,7 +1,7 @@
 // Closed-mesh checks (io/mesh_checks.hpp).
 #include "io/mesh_checks.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <Eigen/Geometry>
 

@@ -3,7 +3,7 @@
 
 #include "io/detail/convex_piece.hpp"
 #include "io/detail/obj_reader.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "kernels/mass_properties.hpp"
 
 #include <iomanip>

@@ -2,7 +2,7 @@
 #include "io/result_writer.hpp"
 
 #include "icetank_build_info.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/output_directory.hpp"
 #include "io/xdmf_writer.hpp"
 #include "kernels/parallel.hpp"

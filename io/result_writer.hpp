@@ -17,8 +17,8 @@
 // the continued files hold every step exactly once.
 #include "io/csv_writer.hpp"
 #include "io/hdf5_file.hpp"
-#include "io/scenario.hpp"
-#include "io/step_record.hpp"
+#include "kernels/types/scenario.hpp"
+#include "kernels/types/step_record.hpp"
 #include "kernels/state_stream.hpp"
 #include "kernels/world/world.hpp"
 

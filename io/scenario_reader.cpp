@@ -5,7 +5,7 @@
 #include "io/detail/input_path.hpp"
 #include "io/detail/scenario_sections.hpp"
 #include "io/detail/xml_element.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
 
 #include <pugixml.hpp>

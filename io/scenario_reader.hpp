@@ -4,7 +4,7 @@
 // attribute (a typo), a value that is not a number, out of range or of the wrong kind, a missing required
 // value, a combination that cannot run — is an InputError naming the file, the element path (like
 // /scenario/scene/ice/thickness_m) and what is expected.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 
 #include <string>
 #include <utility>

@@ -1,5 +1,6 @@
-# kernels/: world state (SoA buffers), the dispatch helper, geometry and per-body kernels
-# (mass properties, fluid forces, gravity, thrust, integration).
+# kernels/: world state (SoA buffers), the plain types every stage shares (types/: scenario settings, step
+# records and events, the input error), the dispatch helper, geometry and per-body kernels (mass properties,
+# fluid forces, gravity, thrust, integration).
 add_library(icetank_kernels STATIC
   runtime.cpp
   math/orientation.cpp
@@ -8,6 +9,7 @@ add_library(icetank_kernels STATIC
   world/floes.cpp
   world/rigid_body.cpp
   world/world_state.cpp
+  types/input_error.cpp
 )
 target_link_libraries(icetank_kernels
   PUBLIC icetank_options icetank_kokkos Eigen3::Eigen TBB::tbb

@@ -6,7 +6,7 @@
 // Prints machine-readable lines; the baseline is the same batch at 1 thread in the same process
 // (speedup_vs_1_thread), and the hash shows that both produce the same batch bit for bit.
 #include "fracture/fracture.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/bench_fracture_scene.hpp"

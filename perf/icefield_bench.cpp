@@ -6,7 +6,7 @@
 //   dense_1e6                ~10^6 floes (only with --large)
 // Usage: icefield_bench [--threads N] [--large] [--only CASE]
 // Output: one machine-readable line per case; ms is wall time, cpu_ms the CPU time of all threads.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 

@@ -1,6 +1,6 @@
 #include "scenarios/hulls.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <CGAL/Convex_hull_traits_adapter_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -3,7 +3,7 @@
 // corrections (docs/solver.md, "Iteration and residual"). A relative tolerance then means the same in a 1:40
 // model test and at full scale: Froude scaling multiplies every speed of the scene by sqrt(lambda), and the
 // reference speed with them.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 
 namespace icetank {
 

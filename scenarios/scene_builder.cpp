@@ -1,7 +1,7 @@
 #include "scenarios/scene_builder.hpp"
 #include "scenarios/icefield/spatial_order.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/obj_mesh.hpp"
 #include "kernels/external_loads.hpp"
 #include "kernels/fluid_forces.hpp"

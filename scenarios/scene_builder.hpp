@@ -1,7 +1,7 @@
 #pragma once
 // Builds the World of a scenario (Metrikin Sec. 4: boundaries, fluid, vessel, carriage, ice field), in the
 // paper's order. Meshes and mass properties come from io/ and kernels/, ice fields from scenarios/icefield.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/world.hpp"
 
 #include <string>

@@ -13,8 +13,8 @@
 // This is also the embedding API (find_package(icetank)): load a scenario, attach a controller or set thrust,
 // step, read state and loads.
 #include "io/checkpoint_file.hpp"
-#include "io/scenario.hpp"
-#include "io/step_record.hpp"
+#include "kernels/types/scenario.hpp"
+#include "kernels/types/step_record.hpp"
 #include "kernels/world/world.hpp"
 #include "scenarios/scene_builder.hpp"
 #include "scenarios/vessel_control/controller.hpp"

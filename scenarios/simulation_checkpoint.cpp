@@ -1,7 +1,7 @@
 // Checkpoint and restart of a Simulation (simulation_checkpoint.hpp lists what is saved and why).
 #include "scenarios/simulation_checkpoint.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/math/fnv_hash.hpp"
 #include "kernels/runtime.hpp"

@@ -14,7 +14,7 @@
 // What is derived from the scenario (meshes, mass properties, the hull slicer, the mooring's rest lengths)
 // is rebuilt from it; the scenario fingerprint makes sure it is the same scenario.
 #include "io/checkpoint_file.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/world.hpp"
 
 #include <cstdint>

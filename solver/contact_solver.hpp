@@ -21,7 +21,7 @@
 // mu is mu_s for a contact that sticks (slow at the start of the step, before this step's loads, or whose
 // previous impulse ended strictly inside the static cone) and mu_k for one that slides (docs/solver.md).
 #include "collision/contacts.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/parallel.hpp"
 #include "solver/apgd_workspace.hpp"
 #include "solver/detail/contact_rows.hpp"

@@ -36,7 +36,7 @@
 //      split-impulse position correction of breakable ice against the vessel.
 #include "collision/contacts.hpp"
 #include "collision/hull_slicer.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "solver/crushing_patches.hpp"
 
 #include <cstdint>

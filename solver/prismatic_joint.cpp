@@ -1,6 +1,6 @@
 #include "solver/prismatic_joint.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "solver/detail/joint_rows.hpp"
 
 #include <Eigen/Cholesky>

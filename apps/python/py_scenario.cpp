@@ -3,7 +3,7 @@
 // `icetank check` does. Errors are icetank.ScenarioError with the file, the element path and the message.
 #include "apps/python/py_bindings.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/scene_builder.hpp"

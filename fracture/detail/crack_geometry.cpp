@@ -1,12 +1,13 @@
 #include "fracture/detail/crack_geometry.hpp"
 
+#include "kernels/math/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace icetank::fracture_detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 int orientation(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   const double v = cross(b - a, c - a);

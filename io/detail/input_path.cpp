@@ -1,7 +1,7 @@
 // Input paths that name a directory (io/detail/input_path.hpp).
 #include "io/detail/input_path.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <filesystem>
 #include <system_error>

@@ -3,7 +3,7 @@
 
 #include "io/detail/input_path.hpp"
 #include "io/detail/obj_numbers.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
 
 #include <tiny_obj_loader.h>

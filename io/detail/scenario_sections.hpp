@@ -3,7 +3,7 @@
 // io/scenario_reader.cpp). Each function reads what its section documents in docs/scenario.md, checks each
 // value's own range, and leaves cross-field rules to validateScenario.
 #include "io/detail/xml_element.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 
 #include <string>
 

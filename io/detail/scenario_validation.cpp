@@ -1,6 +1,6 @@
 // Cross-field rules of a scenario (io/scenario_reader.hpp, validateScenario): the combinations that parse
 // value by value but cannot run. Each names the element a user would change.
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 #include "io/detail/xml_element.hpp"
 
 #include "io/detail/text_number.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>

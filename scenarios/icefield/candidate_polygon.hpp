@@ -3,7 +3,7 @@
 // of Fig. 12/14, the narrowness correction of Algorithm 2, and the random convex polygon of Fig. 13 (or the
 // axis-aligned rectangle), scaled to the sub-interval's smallest size and to its area.
 #include "kernels/random.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 
 #include <Eigen/Core>
 

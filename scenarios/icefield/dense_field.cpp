@@ -20,6 +20,7 @@
 #include "kernels/random.hpp"
 #include "scenarios/icefield/size_distribution.hpp"
 #include "scenarios/icefield/spatial_grid.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
@@ -42,7 +43,6 @@ using Fb = CGAL::Regular_triangulation_face_base_2<K>;
 using Rt = CGAL::Regular_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
 using WeightedPoint = K::Weighted_point_2;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSeedCoverage = 0.4;           // area fraction of the seed discs (RSA jams near 0.55)
 constexpr int kSeedAttempts = 32;               // per radius level
 constexpr double kSeedShrink = 0.8;             // radius factor after a level fails

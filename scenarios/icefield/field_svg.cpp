@@ -2,7 +2,7 @@
 // with y negated (SVG's y points down); strokes do not scale, so thin outlines stay visible on large fields.
 #include "scenarios/icefield/ice_field.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -4,7 +4,7 @@
 // InputError naming the XML element and what would be accepted.
 #include "scenarios/icefield/ice_field.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/icefield/candidate_polygon.hpp"
 #include "scenarios/icefield/floe_rules.hpp"
 #include "scenarios/icefield/size_distribution.hpp"

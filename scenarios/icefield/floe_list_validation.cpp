@@ -1,7 +1,7 @@
 // Checks of listed floes (scenarios/icefield/floe_list_validation.hpp).
 #include "scenarios/icefield/floe_list_validation.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/icefield/convex_polygon.hpp"
 #include "scenarios/icefield/floe_rules.hpp"
 #include "scenarios/icefield/spatial_grid.hpp"

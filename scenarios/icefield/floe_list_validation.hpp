@@ -8,7 +8,7 @@
 // intersection of convex pieces, so it costs O(N) for N floes of similar size, not O(N^2) (10^6 floes in a
 // few seconds). Touching is allowed (a grid of square floes shares edges); an overlap of more than 1e-9 of
 // the smaller piece's area is not.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/floes.hpp"
 #include "kernels/world/rigid_body.hpp"
 

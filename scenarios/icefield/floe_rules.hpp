@@ -3,7 +3,7 @@
 // floe file): one definition, used by validateIceField for the scenario's values and by
 // validateListedFloes for each floe of a file, so that the two ways in cannot drift apart.
 // Each function returns "" when the value is acceptable, otherwise what is wrong and what is expected.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // The broken-ice generators behind generateIceField (ice_field.hpp), one file each. They produce bare
 // outlines (world xy, counter-clockwise, convex) inside the field rectangle; ice_field.cpp turns them into
 // FloeSpecs with per-floe properties and computes the statistics.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/rigid_body.hpp"
 #include "scenarios/icefield/convex_polygon.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Ice field generation (Metrikin 2014, Sec. 4.3): the public entry point of scenarios/icefield.
 //
-// generateIceField turns the scenario's <ice_field> (io/scenario.hpp, IceFieldSpec) into floes and level ice:
+// generateIceField turns the scenario's <ice_field> (kernels/types/scenario.hpp, IceFieldSpec) into floes and level ice:
 //   None            nothing;
 //   Level           a level ice sheet over the field rectangle (Sec. 4.3.1), in strips when the thickness
 //                   varies along x (level_ice.cpp);
@@ -14,7 +14,7 @@
 // fluid's initial ice velocity, and are flagged breakable when area > L_breakable h^2 (Sec. 5.2).
 // The result depends only on the inputs and the seed, never on the thread count. docs/icefield.md has the
 // definitions, parameters and measured figures.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/floes.hpp"
 #include "kernels/world/rigid_body.hpp"
 

@@ -1,8 +1,8 @@
 #pragma once
-// Per-floe ice properties drawn from the scenario's distributions (io/scenario.hpp, Distribution): the
+// Per-floe ice properties drawn from the scenario's distributions (kernels/types/scenario.hpp, Distribution): the
 // paper's floes are all alike (Sec. 7 names it as a limitation); here thickness, flexural and compressive
 // strength may each be constant, normal, lognormal or uniform, clamped to bounds.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/random.hpp"
 
 namespace icetank::icefield {

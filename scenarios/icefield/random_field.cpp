@@ -16,6 +16,7 @@
 #include "kernels/random.hpp"
 #include "scenarios/icefield/candidate_polygon.hpp"
 #include "scenarios/icefield/spatial_grid.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,6 @@ namespace icetank::icefield {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSmallestCorrectedFloe_m2 = 1e-4;   // Fig. 14: a corrected last floe below this is dropped
 
 // Placement state: the placed floes, their grid, and the candidate being placed.

@@ -14,6 +14,7 @@
 #include "scenarios/icefield/candidate_polygon.hpp"
 #include "scenarios/icefield/size_distribution.hpp"
 #include "scenarios/icefield/spatial_grid.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,6 @@
 namespace icetank::icefield {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kShrinkFactor = 0.9;   // per failed size level
 }  // namespace
 

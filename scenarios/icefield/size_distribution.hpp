@@ -2,7 +2,7 @@
 // Floe size laws of the size-distributed and dense fields (docs/icefield.md, "Size laws"). The size d of a
 // floe is the side of the square of the same area (the paper's d_x d_y area with d_x = d_y), so a list of
 // sizes fixes the ice area: sum of d^2.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/random.hpp"
 
 #include <vector>

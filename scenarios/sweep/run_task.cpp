@@ -1,7 +1,7 @@
 // One sweep run in this process (run_task.hpp).
 #include "scenarios/sweep/run_task.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/simulation.hpp"
 

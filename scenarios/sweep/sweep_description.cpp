@@ -5,9 +5,9 @@
 #include "io/detail/input_path.hpp"
 #include "io/detail/text_number.hpp"
 #include "io/detail/xml_element.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "scenarios/builtin.hpp"
 
 #include <pugixml.hpp>

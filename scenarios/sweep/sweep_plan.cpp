@@ -1,7 +1,7 @@
 // Sweep expansion and validation (sweep_plan.hpp).
 #include "scenarios/sweep/sweep_plan.hpp"
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "kernels/random.hpp"
 #include "scenarios/builtin.hpp"
 

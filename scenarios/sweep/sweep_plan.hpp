@@ -5,7 +5,7 @@
 // every path is tried against the scenario reader value by value, so an unknown path or a value of the wrong
 // kind stops the sweep with an InputError; a value only some runs get that the reader rejects (a negative
 // thickness) marks just those runs as rejected, and they are reported as failed without being started.
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "io/scenario_reader.hpp"
 #include "scenarios/sweep/sweep_description.hpp"
 

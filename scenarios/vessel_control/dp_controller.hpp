@@ -2,7 +2,7 @@
 // Built-in dynamic positioning controller: PID on surge, sway and yaw errors expressed in the vessel frame,
 // acting on a smoothed set-point from a second-order reference filter, with thrust limits per DOF and
 // anti-windup (the integral is frozen while a DOF saturates).
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "scenarios/vessel_control/controller.hpp"
 
 namespace icetank {

@@ -1,7 +1,7 @@
 #pragma once
 // Mooring spread: lines from fairleads on the vessel to anchors, as linear springs or quasi-static elastic-free
 // catenaries, giving a load on the vessel through the same external-load path as thrust (Sec. 3.1).
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

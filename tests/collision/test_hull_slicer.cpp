@@ -11,7 +11,7 @@
 #include <memory>
 
 using namespace icetank;
-using icetank::test::kPi;
+using icetank::kPi;
 
 namespace {
 

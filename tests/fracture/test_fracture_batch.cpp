@@ -6,8 +6,8 @@
 #include "rectangular_sheet.hpp"
 #include "fracture/detail/polygon_cleaning.hpp"
 #include "fracture/plate_formulas.hpp"
-#include "io/input_error.hpp"
-#include "io/scenario.hpp"
+#include "kernels/types/input_error.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
 

@@ -5,10 +5,11 @@
 
 #include "fracture/plate_formulas.hpp"
 #include "fracture/sheet_loads.hpp"
+#include "kernels/buffer.hpp"
+#include "kernels/types/scenario.hpp"
 #include "rectangular_sheet.hpp"
 #include "solver/crushing_constraint.hpp"
-#include "io/scenario.hpp"
-#include "kernels/buffer.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <cmath>
 
@@ -16,7 +17,6 @@ using namespace icetank;
 
 namespace {
 constexpr double kH = 0.8, kSigmaF = 5e5, kDt = 0.02;
-constexpr double kPi = 3.14159265358979323846;
 
 // Water, one material, a level ice sheet 0 < x < 200, |y| < 30 (rigid body 0) and one piece of thickness kH.
 World makeWorld() {

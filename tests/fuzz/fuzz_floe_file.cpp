@@ -1,7 +1,7 @@
 // libFuzzer target: the floe-list reader (io/floe_file.hpp) and, for what it accepts, the listed-floe checks
 // (tank, overlap; scenarios/icefield/floe_list_validation.hpp) and the write/read round trip.
 #include "io/floe_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/icefield/floe_list_validation.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 

@@ -1,5 +1,5 @@
 // libFuzzer target: the OBJ reader (io/obj_mesh.hpp) as fluid mesh, as collision pieces and as a report.
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/obj_mesh.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 

@@ -2,7 +2,7 @@
 // accessor on whatever file HDF5 agrees to open. The input is opened from memory (HDF5's core driver): no
 // scratch file is written and re-read per input.
 #include "io/hdf5_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/result_reader.hpp"
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // libFuzzer target: the scenario XML reader (io/scenario_reader.hpp), with and without an override.
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 

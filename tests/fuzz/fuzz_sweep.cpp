@@ -1,5 +1,5 @@
 // libFuzzer target: the sweep description reader (scenarios/sweep/sweep_description.hpp).
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/sweep/sweep_description.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 

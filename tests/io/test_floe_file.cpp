@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/floe_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "kernels/geometry/polygon.hpp"
 
 #include <cstdio>

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/floe_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/obj_mesh.hpp"
 #include "io/scenario_reader.hpp"

@@ -2,7 +2,7 @@
 // `mesh inspect` reports, each defect with the file, the OBJ element and what is expected.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/obj_mesh.hpp"
 #include "kernels/mass_properties.hpp"
 

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/floe_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/obj_mesh.hpp"
 #include "io/output_directory.hpp"
 #include "io/scenario_reader.hpp"

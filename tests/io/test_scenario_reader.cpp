@@ -2,7 +2,7 @@
 // input gives an InputError naming the file, the element path and what is expected.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 
 #include <pugixml.hpp>
@@ -35,7 +35,7 @@ const std::string kVessel = "<vessel><builtin_hull type=\"box\"/><initial_positi
 
 }  // namespace
 
-TEST_CASE("an empty <scenario/> gives every default of io/scenario.hpp", "[io][scenario]") {
+TEST_CASE("an empty <scenario/> gives every default of kernels/types/scenario.hpp", "[io][scenario]") {
   const Scenario s = readScenarioFile(data("scenario_minimal.xml"));
   const Scenario d;
   CHECK(s.simulation.time_step_s == d.simulation.time_step_s);

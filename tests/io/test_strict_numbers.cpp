@@ -5,7 +5,7 @@
 
 #include "io/detail/text_number.hpp"
 #include "io/floe_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/obj_mesh.hpp"
 #include "io/scenario_reader.hpp"
 

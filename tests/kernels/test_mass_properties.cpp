@@ -3,6 +3,7 @@
 
 #include "kernels/mass_properties.hpp"
 #include "kernels/math/orientation.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -12,8 +13,6 @@ using Catch::Matchers::WithinRel;
 using Catch::Matchers::WithinAbs;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Regular N-gon prism of circumradius R and height H, base at z = z0, centred on the z axis (outward winding).
 TriangleMesh prismMesh(int n, double radius_m, double height_m, double z0_m) {

@@ -3,7 +3,7 @@
 // ran for ever, or ran on wrong values); now both refuse it with the same message naming the element.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "scenarios/scene_builder.hpp"
 #include "scenarios/simulation.hpp"

@@ -6,7 +6,7 @@
 
 #include "io/checkpoint_file.hpp"
 #include "io/hdf5_file.hpp"
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"

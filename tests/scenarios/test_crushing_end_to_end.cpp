@@ -10,11 +10,12 @@
 //   - <crushing_area_model> is read from the scenario and a wrong word names the file and the element.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/geometry/polygon.hpp"
 #include "kernels/random.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/simulation.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,8 +25,6 @@
 using namespace icetank;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 SimulationOptions noOutput(std::int64_t steps) {
   SimulationOptions o;

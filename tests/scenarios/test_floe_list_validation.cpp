@@ -3,7 +3,7 @@
 // the vessel's hull at its initial position.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "scenarios/icefield/floe_list_validation.hpp"
 #include "scenarios/scene_builder.hpp"

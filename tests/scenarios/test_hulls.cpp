@@ -2,7 +2,7 @@
 // collision pieces that cover them, OBJ output, and InputError for bad parameters.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "kernels/fluid_forces.hpp"
 #include "scenarios/hulls.hpp"
 

@@ -2,7 +2,7 @@
 // Oracles shared by the ice field suites, written independently of the generators' own geometry code:
 // overlap is measured as the area of the intersection (convex clipping, not the generators' SAT test), and
 // the checks loop over all pairs (brute force, so only small fields are tested with them).
-#include "io/scenario.hpp"
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/floes.hpp"
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 // Bad ice field input gives an InputError that names the element and what is expected, never a crash.
 #include <catch2/catch.hpp>
 
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 
 #include <functional>

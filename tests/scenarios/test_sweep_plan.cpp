@@ -1,6 +1,6 @@
 // Sweep description and expansion (scenarios/sweep/sweep_description, sweep_plan) and the summary statistics
 // (sweep_summary): run order, derived direction values, ranges, seeds, validation, statistics oracles.
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "scenarios/sweep/sweep_description.hpp"
 #include "scenarios/sweep/sweep_plan.hpp"
 #include "scenarios/sweep/sweep_summary.hpp"
@@ -110,7 +110,7 @@ TEST_CASE("Bad sweep descriptions are InputErrors naming the element", "[scenari
   CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m" path="scene/ice/density_kgpm3"><values>0.1</values></parameter>)") ==
         "/sweep/parameter[1]@path");   // a repeated attribute (issue 15)
   CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><values>0.1</values></parameter><steps>1000000001</steps>)") ==
-        "/sweep/steps");   // beyond the step limit of io/scenario.hpp
+        "/sweep/steps");   // beyond the step limit of kernels/types/scenario.hpp
   CHECK_THROWS_WITH(readSweepFile(kDataDir), Catch::Matchers::Contains("is a directory; expected a sweep XML file"));
   CHECK(errorElement(R"(<parameter path="scene/ice/thickness_m"><range from="0.9" to="0.6" step="0.1"/></parameter>)") ==
         "/sweep/parameter[1]/range@step");

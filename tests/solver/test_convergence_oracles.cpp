@@ -4,6 +4,7 @@
 // an incline, and Archimedes for a pile under a hull. Each is run with the defaults of <simulation> (error
 // control, both solvers) and with a fixed small count that must fail.
 #include "solver_test_scene.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,8 +14,6 @@ using namespace icetank;
 using namespace icetank::test;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The solver settings of a scenario with every <simulation> default and the given reference speed.
 SolverSettings defaults(SimulationSettings::Solver method, double reference_speed_mps) {

@@ -13,7 +13,7 @@
 #include <memory>
 
 using namespace icetank;
-using icetank::test::kPi;
+using icetank::kPi;
 
 namespace {
 

@@ -3,6 +3,7 @@
 // regular n-gon frustums (cylinder, cone), a Wigley hull on a grid, and several boxes in one mesh.
 // (scenarios/ builds the production hulls; these are small and their oracles are written next to them.)
 #include "kernels/geometry/triangle_mesh.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <Eigen/Core>
 
@@ -13,8 +14,6 @@
 #include <vector>
 
 namespace icetank::test {
-
-inline constexpr double kPi = 3.14159265358979323846;
 
 // Regular n-gon frustum around the z axis: ring radius r_bot at z_bot, r_top at z_top, first corner at angle
 // `phase_rad`, caps closed, outward winding. r_bot == r_top is a polygonal cylinder.

@@ -2,6 +2,7 @@
 // below tan(theta) = mu_s and slides with a = g (sin(theta) - mu_k cos(theta)) above it, the same in every
 // direction for the isotropic disk; the paper's pyramid is anisotropic (Metrikin Sec. 7).
 #include "solver_test_scene.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,7 +14,6 @@ using namespace icetank::test;
 namespace {
 
 constexpr double kG = 9.81, kMuS = 0.5, kMuK = 0.3, kDt = 0.01;
-constexpr double kPi = 3.14159265358979323846;
 
 // The friction suite's incline: mu_s 0.5, mu_k 0.3, the default solver settings with the given friction model.
 InclineResult runIncline(double theta, double phi, double duration_s, SimulationSettings::Friction friction) {

@@ -3,6 +3,7 @@
 #include "scenarios/hulls.hpp"
 #include "solver/hull_load_split.hpp"
 #include "solver_test_scene.hpp"
+#include "kernels/math/constants.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,8 +13,6 @@
 using namespace icetank;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A world whose vessel (rigid 1) is the built-in ship hull, at the mesh frame (CoM offset ignored: the split
 // only needs the pose), a level-ice body (rigid 2) and two floes of thickness 0.8 m.

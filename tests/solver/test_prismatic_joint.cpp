@@ -1,7 +1,7 @@
 // The carriage's prismatic joint (Metrikin Sec. 4.2, 5.4, 6.1): five locked DOF, heave free. Towed in open
 // water with an external load, the vessel keeps its locked DOF within 1e-6 m and rad over 10 s, the joint
 // reaction balances the locked part of the load exactly, and heave follows F_z / m.
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 #include "solver_test_scene.hpp"
 
 #include <catch2/catch.hpp>

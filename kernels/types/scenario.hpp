@@ -1,5 +1,6 @@
 #pragma once
-// The scenario: everything an XML input file says (Metrikin Sec. 3.1, three sections: simulation, scene,
+// Plain types (kernels/types: no third-party headers beyond Eigen; every stage may include them, none includes
+// io/). The scenario: everything an XML input file says (Metrikin Sec. 3.1, three sections: simulation, scene,
 // output). Every value carries its unit in its name; docs/scenario.md documents each XML element with unit,
 // default and range, and io/scenario_reader.cpp rejects what is wrong with the element path.
 #include "kernels/world/world.hpp"

@@ -1,6 +1,7 @@
 #pragma once
-// One time step's output channels (Metrikin Sec. 6.1) and counters, as the simulation hands them to the
-// writers (CSV, HDF5) and the console. All vectors in the world frame.
+// Plain types (kernels/types: every stage may include them; io/ writes them out). One time step's output
+// channels (Metrikin Sec. 6.1) and counters, as the simulation hands them to the writers (CSV, HDF5) and the
+// console. All vectors in the world frame.
 #include <Eigen/Core>
 
 #include <array>

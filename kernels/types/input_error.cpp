@@ -1,4 +1,4 @@
-#include "io/input_error.hpp"
+#include "kernels/types/input_error.hpp"
 
 namespace icetank {
 
