@@ -19,3 +19,4 @@ icetank_add_benchmark(colouring_bench colouring_bench.cpp)
 icetank_add_benchmark(step_bench step_bench.cpp)
 icetank_add_benchmark(scene_step_bench scaling/scene_step_bench.cpp)
 icetank_add_benchmark(gate_workloads gate/gate_workloads.cpp)
+icetank_add_benchmark(jammed_bench jammed_bench.cpp)   # issue 20: jammed, contact-dominated fields

@@ -229,6 +229,7 @@ void Simulation::step() {
   record_.time_s = w.time_s;
   record_.step = w.step;
   record_.contacts = s.contacts.size();
+  last_manifolds_ = s.contacts.manifold_count;
   record_.patches = static_cast<std::int64_t>(s.patches.patches.size());
   record_.solver_iterations = stats.iterations;
   record_.solver_residual = stats.residual_mps;

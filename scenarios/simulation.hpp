@@ -94,6 +94,8 @@ class Simulation {
   std::uint64_t stateHash() const;
   // Steps whose contact solve stopped at <solver_max_iterations> before meeting <solver_tolerance>.
   std::int64_t solverCappedSteps() const { return solver_capped_steps_; }
+  // Contact manifolds (convex piece pairs in contact) of the last step; lastRecord().contacts counts points.
+  std::int64_t lastManifolds() const { return last_manifolds_; }
   const SolverSettings& solverSettings() const;
 
  private:
@@ -115,6 +117,7 @@ class Simulation {
   std::vector<FractureEvent> events_;
   std::int64_t steps_total_ = 0;
   std::int64_t solver_capped_steps_ = 0;
+  std::int64_t last_manifolds_ = 0;
   std::array<double, 8> stage_total_s_{};
   double speed_limit_mps_ = 50;
   bool finished_ = false;

@@ -1,0 +1,260 @@
+// Jammed, contact-dominated ice (issue 20): a 95 % field of 4-12 m floes driven by a 1 m/s current against
+// the tank's +x wall and a DP drillship (dp_fullscale's hull and controller) until it is jammed (at least
+// --min-manifolds contact manifolds per floe on average, or no further compaction for 100 steps), then timed
+// from that one state at 1 and 2 threads.
+//
+//   jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] [--write-floes FILE]
+//                [--from-floes FILE] [--callgrind]
+//
+// The jammed state is a checkpoint (docs/output.md "Checkpoints"), so both thread counts start from the same
+// bits and must end with the same hash. Prints per thread count: floes, manifolds and contact points per step,
+// solver iterations and residual at the default tolerance, capped steps, ms per step, ms per stage and each
+// stage's parallel efficiency t1 / (2 t2), and the time per manifold-iteration of the solve. --write-floes
+// saves the jammed field with its velocities as a floe file (io/floe_file.hpp) that another engine can load;
+// --from-floes starts from such a file (the same scene otherwise) instead of generating and jamming.
+// --callgrind: wraps only the K timed steps at 1 thread in CALLGRIND_TOGGLE_COLLECT (run under
+// `valgrind --tool=callgrind --collect-atstart=no`) and skips the 2-thread run.
+#include "io/floe_file.hpp"
+#include "io/scenario_reader.hpp"
+#include "kernels/runtime.hpp"
+#include "scenarios/builtin.hpp"
+#include "scenarios/simulation.hpp"
+#include "scenarios/simulation_checkpoint.hpp"
+
+#include <valgrind/callgrind.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using namespace icetank;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The field region for about n floes: 95 % of it is ice, a 4-12 m floe of the dense generator covers about
+// 33 m^2 (measured: 1.0e4 requested gives 0.9-1.1e4), length twice the width.
+struct Region {
+  double length_m, width_m;
+};
+Region regionFor(std::int64_t n) {
+  const double area_m2 = static_cast<double>(n) * 33.0 / 0.95;
+  const double width = std::sqrt(area_m2 / 2.0);
+  return {2.0 * width, width};
+}
+
+Scenario jammedScenario(std::int64_t n, const std::string& floe_file) {
+  const Region r = regionFor(n);
+  const double tank_length = r.length_m + 40, tank_width = r.width_m + 20;
+  auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    return std::string(buf);
+  };
+  std::vector<ScenarioOverride> o = {
+      {"simulation/duration_s", "100000"},
+      {"scene/tank/length_m", num(tank_length)},
+      {"scene/tank/width_m", num(tank_width)},
+      {"scene/vessel/initial_position_m@x", num(tank_length - 150)},
+      {"scene/simulation_type/dp/setpoint@x_m", num(tank_length - 150)},
+      {"scene/fluid/current_mps@x", "1.0"},
+      {"scene/fluid/current_turn_rate_radps", "0"},
+      {"scene/fluid/ice_initial_velocity_mps@x", "1.0"},
+      {"output/csv_file", ""},
+      {"output/snapshot_interval_steps", "0"},
+  };
+  if (floe_file.empty()) {
+    o.insert(o.end(), {{"scene/ice_field/x_min_m", "20"},
+                       {"scene/ice_field/x_max_m", num(tank_length - 20)},
+                       {"scene/ice_field/y_min_m", num(-r.width_m / 2)},
+                       {"scene/ice_field/y_max_m", num(r.width_m / 2)},
+                       {"scene/ice_field/concentration", "0.95"},
+                       {"scene/ice_field/d_min_m", "4"},
+                       {"scene/ice_field/d_max_m", "12"}});
+    return readScenarioText(findBuiltinScenario("dp_fullscale")->xml, "builtin:dp_fullscale", ".", o);
+  }
+  // The same scene around a floe file: the field element replaced by kind="file".
+  std::string xml = findBuiltinScenario("dp_fullscale")->xml;
+  const auto a = xml.find("<ice_field"), b = xml.find("</ice_field>");
+  xml.replace(a, b + 12 - a, "<ice_field kind=\"file\"><floe_file>" + fs::absolute(floe_file).string() +
+                                 "</floe_file></ice_field>");
+  return readScenarioText(xml, "builtin:dp_fullscale+" + floe_file, ".", o);
+}
+
+void writeJammedFloes(const World& w, const std::string& path) {
+  const FloeBuffers& f = w.floes;
+  std::vector<FloeSpec> specs(static_cast<std::size_t>(f.size()));
+  for (std::int64_t i = 0; i < f.size(); ++i) {
+    FloeSpec& s = specs[static_cast<std::size_t>(i)];
+    s.outline_world_m = f.outlineWorld(i);
+    s.thickness_m = f.thickness_m(i);
+    s.density_kgpm3 = f.mass_kg(i) / (f.area_m2(i) * f.thickness_m(i));
+    s.sigma_f_Pa = f.sigma_f_Pa(i);
+    s.sigma_c_Pa = f.sigma_c_Pa(i);
+    s.center_z_m = f.position_m(i, 2);
+    s.velocity_mps = load3(f.velocity_mps, i);
+    s.angular_velocity_radps = load3(f.angular_velocity_radps, i);
+  }
+  writeFloeFile(path, specs);
+}
+
+struct Timed {
+  double ms_per_step = 0;
+  std::array<double, 8> stage_ms{};
+  double manifolds = 0, contacts = 0, iterations = 0;
+  std::vector<double> residual;
+  std::int64_t capped = 0, floes = 0;
+  std::uint64_t hash = 0;
+};
+
+Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t steps, bool callgrind) {
+  SimulationOptions o;
+  o.restart = std::make_shared<const Checkpoint>(readCheckpointFile(checkpoint));
+  o.restart_path = checkpoint;
+  o.checkpoint_interval_wall_s = 0;
+  Simulation sim(sc, o);
+  Timed t;
+  const auto before = sim.stageTimes();
+  const std::int64_t capped0 = sim.solverCappedSteps();
+  if (callgrind) CALLGRIND_TOGGLE_COLLECT;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0; k < steps; ++k) {
+    sim.step();
+    t.manifolds += static_cast<double>(sim.lastManifolds());
+    t.contacts += static_cast<double>(sim.lastRecord().contacts);
+    t.iterations += sim.lastRecord().solver_iterations;
+    t.residual.push_back(sim.lastRecord().solver_residual);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (callgrind) CALLGRIND_TOGGLE_COLLECT;
+  const double k = static_cast<double>(steps);
+  t.ms_per_step = 1e3 * wall / k;
+  for (std::size_t s = 0; s < 8; ++s) t.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / k;
+  t.manifolds /= k;
+  t.contacts /= k;
+  t.iterations /= k;
+  t.capped = sim.solverCappedSteps() - capped0;
+  t.floes = sim.world().floes.size();
+  t.hash = sim.stateHash();
+  return t;
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[static_cast<std::size_t>(std::min<double>(v.size() - 1, p / 100 * v.size()))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::int64_t floes = 10000, steps = 20, jam_steps = 4000;
+  double min_manifolds = 2.0;
+  std::string write_floes, from_floes;
+  bool callgrind = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--floes" && has_value) floes = std::atoll(argv[++i]);
+    else if (a == "--steps" && has_value) steps = std::atoll(argv[++i]);
+    else if (a == "--jam-steps" && has_value) jam_steps = std::atoll(argv[++i]);
+    else if (a == "--min-manifolds" && has_value) min_manifolds = std::atof(argv[++i]);
+    else if (a == "--write-floes" && has_value) write_floes = argv[++i];
+    else if (a == "--from-floes" && has_value) from_floes = argv[++i];
+    else if (a == "--callgrind") callgrind = true;
+    else {
+      std::fprintf(stderr, "usage: jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] "
+                           "[--write-floes FILE] [--from-floes FILE] [--callgrind]\n");
+      return 2;
+    }
+  }
+  Runtime runtime(2);
+  const Scenario sc = jammedScenario(floes, from_floes);
+  const fs::path dir = fs::temp_directory_path() / ("icetank_jammed_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+
+  // 1. Jam: drive the field against the wall and the vessel until it holds M manifolds per floe.
+  std::string checkpoint;
+  {
+    SimulationOptions o;
+    o.output_directory = dir.string();
+    o.checkpoint_interval_wall_s = 0;
+    Simulation sim(sc, o);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::int64_t k = 0, best_step = 0;
+    double per_floe = 0, best = 0;
+    bool plateau = false;
+    for (; k < jam_steps; ++k) {
+      sim.step();
+      per_floe = static_cast<double>(sim.lastManifolds()) / static_cast<double>(sim.world().floes.size());
+      if (per_floe >= min_manifolds) break;
+      // A pack that stops compacting: no new maximum (by 1 %) for 100 steps, after the first 200.
+      if (per_floe > 1.01 * best) {
+        best = per_floe;
+        best_step = k;
+      }
+      if (k > 200 && k - best_step > 100) {
+        plateau = true;
+        break;
+      }
+      if ((k + 1) % 50 == 0)
+        std::fprintf(stderr, "# jamming: step %lld, t = %.1f s, %.2f manifolds per floe, %d solver iterations, "
+                             "%.0f s wall\n",
+                     static_cast<long long>(k + 1), sim.world().time_s, per_floe, sim.lastRecord().solver_iterations,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("# jam: %lld floes, %lld steps (%.1f s simulated, %.1f s wall) to %.2f manifolds per floe%s\n",
+                static_cast<long long>(sim.world().floes.size()), static_cast<long long>(sim.stepsDone()),
+                sim.world().time_s, wall, per_floe,
+                per_floe >= min_manifolds ? ""
+                : plateau ? " (below --min-manifolds: the pack stopped compacting)"
+                          : " (below --min-manifolds: --jam-steps ran out)");
+    if (!write_floes.empty()) {
+      writeJammedFloes(sim.world(), write_floes);
+      std::printf("# jammed field written to %s\n", write_floes.c_str());
+    }
+    std::string why;
+    if (!sim.writeCheckpoint(&why)) {
+      std::fprintf(stderr, "jammed_bench: no checkpoint: %s\n", why.c_str());
+      return 1;
+    }
+    checkpoint = sim.checkpointPath();
+  }
+
+  // 2. The same K steps from the jammed state at 1 and 2 threads.
+  std::vector<int> thread_counts = callgrind ? std::vector<int>{1} : std::vector<int>{1, 2};
+  std::vector<Timed> results;
+  for (int threads : thread_counts) {
+    runtime.setThreads(threads);
+    results.push_back(timedRun(sc, checkpoint, steps, callgrind));
+    const Timed& t = results.back();
+    std::printf("jammed floes=%lld threads=%d steps=%lld manifolds_per_step=%.0f manifolds_per_floe=%.2f "
+                "contact_points_per_step=%.0f solver_iterations=%.1f residual_p50_mps=%.2e residual_p95_mps=%.2e "
+                "capped_steps=%lld ms_per_step=%.2f ns_per_manifold_iteration=%.2f hash=0x%016llx\n",
+                static_cast<long long>(t.floes), threads, static_cast<long long>(steps), t.manifolds,
+                t.manifolds / static_cast<double>(t.floes), t.contacts, t.iterations, percentile(t.residual, 50),
+                percentile(t.residual, 95), static_cast<long long>(t.capped), t.ms_per_step,
+                1e6 * t.stage_ms[4] / std::max(1.0, t.manifolds * t.iterations), static_cast<unsigned long long>(t.hash));
+  }
+  for (std::size_t s = 0; s < kStageNames.size(); ++s) {
+    std::printf("jammed_stage stage=%s", kStageNames[s]);
+    for (std::size_t r = 0; r < results.size(); ++r)
+      std::printf(" ms_t%d=%.3f", thread_counts[r], results[r].stage_ms[s]);
+    if (results.size() == 2 && results[1].stage_ms[s] > 0)
+      std::printf(" parallel_efficiency=%.2f", results[0].stage_ms[s] / (2.0 * results[1].stage_ms[s]));
+    std::printf("\n");
+  }
+  if (results.size() == 2)
+    std::printf("ratio=speedup_2_threads value=%.3f parallel_efficiency=%.3f same_hash=%s\n",
+                results[0].ms_per_step / results[1].ms_per_step, results[0].ms_per_step / (2 * results[1].ms_per_step),
+                results[0].hash == results[1].hash ? "yes" : "NO");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  return results.size() == 2 && results[0].hash != results[1].hash ? 1 : 0;
+}
