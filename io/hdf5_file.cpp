@@ -105,7 +105,9 @@ static auto guard(const std::string& file, const std::string& object, F&& f) -> 
 Hdf5File::Hdf5File(const std::string& path, Mode mode) : impl_(std::make_unique<Impl>()), path_(path) {
   H5::Exception::dontPrint();   // errors reach the user once, as Hdf5Error, not as HDF5's stack dump
   guard(path_, "/", [&] {
-    impl_->file = H5::H5File(path_, mode == Mode::Create ? H5F_ACC_TRUNC : H5F_ACC_RDONLY);
+    impl_->file = H5::H5File(path_, mode == Mode::Create     ? H5F_ACC_TRUNC
+                                    : mode == Mode::ReadWrite ? H5F_ACC_RDWR
+                                                              : H5F_ACC_RDONLY);
     impl_->open = true;
     // A file being written holds what this process wrote; only a file opened for reading is distrusted.
     impl_->file_bytes = mode == Mode::ReadOnly ? impl_->file.getFileSize() : ~std::uint64_t{0};
@@ -323,6 +325,46 @@ void Hdf5File::appendRaw(const std::string& path, Hdf5Scalar type, const void* d
     file_space.selectHyperslab(H5S_SELECT_SET, count, start);
     H5::DataSpace mem_space(rank, count);
     d.write(data, memoryType(type), mem_space, file_space);
+  });
+}
+
+bool Hdf5File::isDataset(const std::string& object_path) const {
+  return exists(object_path) && object_path != "/" &&
+         guard(path_, object_path, [&] { return impl_->file.childObjType(object_path) == H5O_TYPE_DATASET; });
+}
+
+std::vector<std::string> Hdf5File::attributeNames(const std::string& object_path) const {
+  return guard(path_, object_path, [&] {
+    return withObject(impl_->file, object_path, [&](H5::H5Object& o) {
+      std::vector<std::string> names;
+      const int n = o.getNumAttrs();
+      for (int i = 0; i < n; ++i) names.push_back(o.openAttribute(static_cast<unsigned>(i)).getName());
+      return names;
+    });
+  });
+}
+
+bool Hdf5File::isDoubleAttribute(const std::string& object_path, const std::string& name) const {
+  return guard(path_, object_path + "@" + name, [&] {
+    return withObject(impl_->file, object_path, [&](H5::H5Object& o) {
+      const H5::Attribute a = o.openAttribute(name);
+      return a.getTypeClass() == H5T_FLOAT && a.getSpace().getSimpleExtentNpoints() == 1;
+    });
+  });
+}
+
+bool Hdf5File::isFloatDataset(const std::string& path) const {
+  return guard(path_, path, [&] { return impl_->file.openDataSet(path).getTypeClass() == H5T_FLOAT; });
+}
+
+void Hdf5File::overwriteDataset(const std::string& path, const std::vector<double>& values) {
+  guard(path_, path, [&] {
+    H5::DataSet d = impl_->file.openDataSet(path);
+    const auto n = static_cast<std::uint64_t>(d.getSpace().getSimpleExtentNpoints());
+    if (n != values.size())
+      throw Hdf5Error(path_, path, "holds " + std::to_string(n) + " values, not the " + std::to_string(values.size()) +
+                                       " given to overwrite it with");
+    if (n > 0) d.write(values.data(), H5::PredType::NATIVE_DOUBLE);
   });
 }
 

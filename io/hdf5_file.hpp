@@ -39,7 +39,7 @@ template <> struct Hdf5ScalarOf<std::uint8_t> { static constexpr Hdf5Scalar valu
 
 class Hdf5File {
  public:
-  enum class Mode { Create, ReadOnly };   // Create truncates an existing file
+  enum class Mode { Create, ReadOnly, ReadWrite };   // Create truncates an existing file; ReadWrite edits one
   Hdf5File(const std::string& path, Mode mode);
   // Opens the bytes of a whole file held in memory, read-only (HDF5's core driver; nothing touches the disk).
   // `name` stands for the file in error messages.
@@ -59,6 +59,7 @@ class Hdf5File {
   void createGroup(const std::string& group_path);              // creates missing parents too
   bool exists(const std::string& object_path) const;            // group or dataset, any depth
   std::vector<std::string> listGroup(const std::string& group_path) const;   // member names, sorted
+  bool isDataset(const std::string& object_path) const;         // false for a group (or nothing there)
 
   // ---- attributes (on a group or dataset; "/" is the root) ----
   void setAttribute(const std::string& object_path, const std::string& name, const std::string& value);
@@ -68,6 +69,9 @@ class Hdf5File {
   std::string stringAttribute(const std::string& object_path, const std::string& name) const;
   double doubleAttribute(const std::string& object_path, const std::string& name) const;
   std::int64_t intAttribute(const std::string& object_path, const std::string& name) const;
+  std::vector<std::string> attributeNames(const std::string& object_path) const;   // in creation order
+  // Whether the attribute is one floating-point number (what setAttribute(..., double) writes).
+  bool isDoubleAttribute(const std::string& object_path, const std::string& name) const;
 
   // ---- fixed-size datasets: chunked and deflate-compressed (level 0: none), parents created ----
   template <class T>
@@ -92,8 +96,12 @@ class Hdf5File {
     appendRaw(path, Hdf5ScalarOf<T>::value, data, rows);
   }
 
+  // ---- rewriting a dataset in place (same element count; converted to the dataset's own type) ----
+  void overwriteDataset(const std::string& path, const std::vector<double>& values);
+
   // ---- reading ----
   std::vector<std::uint64_t> shape(const std::string& path) const;   // dataset extents
+  bool isFloatDataset(const std::string& path) const;                // a float dataset (not integers)
   // A 1-D or 2-D dataset of numbers converted to T, row-major; `shape_out` receives its dims. Throws
   // Hdf5Error, before allocating, if the dataset is not such an array or claims more data than it stores.
   template <class T>

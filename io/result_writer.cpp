@@ -32,6 +32,7 @@ constexpr SeriesVector kSeriesVectors[] = {
     {"contact_torque_Nm", "N m", &StepRecord::contact_torque_Nm},
     {"joint_force_N", "N", &StepRecord::joint_force_N},
     {"joint_torque_Nm", "N m", &StepRecord::joint_torque_Nm},
+    {"hull_force_N", "N", &StepRecord::joint_force_N},   // the CSV's hull_force_*: the joint force (docs/output.md)
     {"hull_torque_Nm", "N m", &StepRecord::hull_torque_Nm},
     {"thrust_force_N", "N", &StepRecord::thrust_force_N},
     {"thrust_torque_Nm", "N m", &StepRecord::thrust_torque_Nm},
@@ -233,6 +234,7 @@ ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir,
   h.setAttribute("/tank", "width_m", scenario_.scene.tank.width_m);
   h.setAttribute("/tank", "depth_m", scenario_.scene.tank.depth_m);
   h.setAttribute("/tank", "walls", std::int64_t{scenario_.scene.tank.walls ? 1 : 0});
+  writeRigAndScale();
   h.createGroup("/snapshots");
   createTimeSeries();
   h.flush();
@@ -245,6 +247,26 @@ ResultWriter::~ResultWriter() {
   } catch (...) {
     // Never throw from a destructor (it may run during unwinding); the flushed data is on disk.
   }
+}
+
+// The towing rig (when towing) and the Froude scale of the run (issue 17, items 3 and 5; docs/output.md).
+void ResultWriter::writeRigAndScale() {
+  Hdf5File& h = *h5_;
+  const SceneSettings& scene = scenario_.scene;
+  if (scene.type.kind == SimulationType::Kind::Towing) {
+    const TowingSpec& t = scene.type.towing;
+    h.createGroup("/towing");
+    h.setAttribute("/towing", "speed_mps", t.speed_mps);
+    h.setAttribute("/towing", "distance_m", t.distance_m);
+    h.setAttribute("/towing", "stop_time_s", t.stop_time_s);
+    // The carriage starts at full speed, so the steady tow ends when braking starts (tools/plot_results.py).
+    h.setAttribute("/towing", "braking_start_time_s", t.brakingStart_m() / t.speed_mps);
+  }
+  h.createGroup("/scale");
+  h.setAttribute("/scale", "state", std::string("model"));
+  h.setAttribute("/scale", "lambda", froudeLambda(scene));
+  h.setAttribute("/scale", "model_water_density_kgpm3", scene.fluid.density_kgpm3);
+  h.setAttribute("/scale", "full_water_density_kgpm3", scene.full_scale.water_density_kgpm3);
 }
 
 void ResultWriter::createTimeSeries() {
@@ -364,17 +386,22 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
   h.setAttribute(g, "time_s", s.time_s);
   h.setAttribute(g, "step", std::int64_t{s.step});
   h.setAttribute(g, "floes", static_cast<std::int64_t>(n));
-  h.writeDataset(g + "/id", s.id, 1, z);
-  h.writeDataset(g + "/parent_id", s.parent_id, 1, z);
-  h.writeDataset(g + "/generation", s.generation, 1, z);
-  h.writeDataset(g + "/position_m", s.position_m, 3, z);
-  h.writeDataset(g + "/orientation", s.orientation, 4, z);
-  h.writeDataset(g + "/velocity_mps", s.velocity_mps, 3, z);
-  h.writeDataset(g + "/angular_velocity_radps", s.angular_velocity_radps, 3, z);
-  h.writeDataset(g + "/thickness_m", s.thickness_m, 1, z);
-  h.writeDataset(g + "/speed_mps", s.speed_mps, 1, z);
-  h.writeDataset(g + "/vertices_m", s.vertices_m, 2, z);
-  h.writeDataset(g + "/vertex_offset", s.vertex_offset, 1, z);
+  // Every dataset carries its units (issue 17): "1" for ids, counts, offsets and the unit quaternion.
+  auto put = [&](const char* name, const auto& data, std::uint64_t cols, const char* units) {
+    h.writeDataset(g + "/" + name, data, cols, z);
+    h.setAttribute(g + "/" + name, "units", std::string(units));
+  };
+  put("id", s.id, 1, "1");
+  put("parent_id", s.parent_id, 1, "1");
+  put("generation", s.generation, 1, "1");
+  put("position_m", s.position_m, 3, "m");
+  put("orientation", s.orientation, 4, "1");
+  put("velocity_mps", s.velocity_mps, 3, "m/s");
+  put("angular_velocity_radps", s.angular_velocity_radps, 3, "rad/s");
+  put("thickness_m", s.thickness_m, 1, "m");
+  put("speed_mps", s.speed_mps, 1, "m/s");
+  put("vertices_m", s.vertices_m, 2, "m");
+  put("vertex_offset", s.vertex_offset, 1, "1");
   // XDMF Mixed connectivity: per polygon its type id 3, vertex count, then the vertex indices.
   const std::uint64_t n_vertices = s.vertex_offset.empty() ? 0 : s.vertex_offset.back();
   std::vector<std::int64_t> topo(2 * n + n_vertices);
@@ -385,7 +412,7 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
     topo[w++] = static_cast<std::int64_t>(s.vertex_offset[u + 1] - s.vertex_offset[u]);
     for (std::uint64_t k = s.vertex_offset[u]; k < s.vertex_offset[u + 1]; ++k) topo[w++] = static_cast<std::int64_t>(k);
   });
-  h.writeDataset(g + "/xdmf_topology", topo, 1, z);
+  put("xdmf_topology", topo, 1, "1");
   if (s.has_vessel) {
     const double p[3] = {s.vessel_position_m.x(), s.vessel_position_m.y(), s.vessel_position_m.z()};
     const double q[4] = {s.vessel_orientation.x(), s.vessel_orientation.y(), s.vessel_orientation.z(),
@@ -394,10 +421,13 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
     h.writeDataset(g + "/vessel_position_m", p, 3, 1, 0);
     h.writeDataset(g + "/vessel_orientation", q, 4, 1, 0);
     h.writeDataset(g + "/vessel_velocity_mps", v, 3, 1, 0);
+    h.setAttribute(g + "/vessel_position_m", "units", std::string("m"));
+    h.setAttribute(g + "/vessel_orientation", "units", std::string("1"));
+    h.setAttribute(g + "/vessel_velocity_mps", "units", std::string("m/s"));
   }
   if (s.level_ice_offset.size() > 1) {
-    h.writeDataset(g + "/level_ice_vertices_m", s.level_ice_vertices_m, 2, z);
-    h.writeDataset(g + "/level_ice_offset", s.level_ice_offset, 1, z);
+    put("level_ice_vertices_m", s.level_ice_vertices_m, 2, "m");
+    put("level_ice_offset", s.level_ice_offset, 1, "1");
   }
   appendPending();   // the time series up to this step, so the snapshot never runs ahead of them
   h.flush();
@@ -412,15 +442,19 @@ void ResultWriter::writeVesselGeometry(const VesselGeometry& v) {
   h.createGroup("/vessel");
   h.setAttribute("/vessel", "name", v.name);
   h.setAttribute("/vessel", "frame", std::string("body frame: origin at the centre of mass, principal axes"));
-  h.writeDataset("/vessel/piece_vertices_m", v.piece_vertices_m, 3);
-  h.writeDataset("/vessel/piece_vertex_offset", v.piece_vertex_offset);
-  h.writeDataset("/vessel/face_vertices", v.face_vertices);
-  h.writeDataset("/vessel/face_offset", v.face_offset);
-  h.writeDataset("/vessel/piece_face_offset", v.piece_face_offset);
-  h.writeDataset("/vessel/footprint_m", v.footprint_m, 2);
-  h.writeDataset("/vessel/footprint_offset", v.footprint_offset);
-  h.writeDataset("/vessel/fluid_vertices_m", v.fluid_vertices_m, 3);
-  h.writeDataset("/vessel/fluid_triangles", v.fluid_triangles, 3);
+  auto put = [&](const char* name, const auto& data, std::uint64_t cols, const char* units) {
+    h.writeDataset(std::string("/vessel/") + name, data, cols);
+    h.setAttribute(std::string("/vessel/") + name, "units", std::string(units));
+  };
+  put("piece_vertices_m", v.piece_vertices_m, 3, "m");
+  put("piece_vertex_offset", v.piece_vertex_offset, 1, "1");
+  put("face_vertices", v.face_vertices, 1, "1");
+  put("face_offset", v.face_offset, 1, "1");
+  put("piece_face_offset", v.piece_face_offset, 1, "1");
+  put("footprint_m", v.footprint_m, 2, "m");
+  put("footprint_offset", v.footprint_offset, 1, "1");
+  put("fluid_vertices_m", v.fluid_vertices_m, 3, "m");
+  put("fluid_triangles", v.fluid_triangles, 3, "1");
 }
 
 void ResultWriter::writeFractureEvents(const std::vector<FractureEvent>& events) {

@@ -116,6 +116,7 @@ class ResultWriter {
 
  private:
   void createTimeSeries();
+  void writeRigAndScale();
   void appendPending();
 
   Scenario scenario_;   // copy: the output settings and the source path outlive the caller's object

@@ -137,7 +137,14 @@ struct IceFieldSpec {
 // ---- <scene><simulation_type> ----
 struct TowingSpec {
   double speed_mps = 0;            // carriage speed along +x
-  double distance_m = 1e300;       // towing stops after this distance
+  double distance_m = 1e300;       // the carriage comes to rest after this distance
+  double stop_time_s = 2.0;        // braking time from speed_mps to rest (0: in one step); issue 17
+  // Towed distance [m] at which braking starts so that the carriage rests at distance_m: the braking covers
+  // v^2 / (2 a) = v T / 2 at the constant deceleration a = v / T (not below 0; distance_m when T = 0).
+  double brakingStart_m() const {
+    const double d = distance_m - 0.5 * speed_mps * stop_time_s;
+    return d > 0 ? d : 0.0;
+  }
   std::optional<double> joint_height_m;   // default: initial CoG height
   double carriage_height_m = 2;    // for visualisation only
 };
@@ -165,6 +172,12 @@ struct SimulationType {
   std::vector<MooringLine> mooring;
 };
 
+// ---- <scene><full_scale> ---- Froude scaling of the results (issue 17; `icetank scale`, docs/output.md).
+struct FullScaleSpec {
+  std::optional<double> lambda;          // geometric scale full / model (40 for 1:40); default 1 / vessel scale
+  double water_density_kgpm3 = 1025;     // sea water at full scale (the model's is <fluid><density_kgpm3>)
+};
+
 struct SceneSettings {
   VesselSpec vessel;
   TankSpec tank;
@@ -174,7 +187,15 @@ struct SceneSettings {
   ContactProperties contact[3];     // ice-ice, ice-structure, ice-boundary
   IceFieldSpec ice_field;
   SimulationType type;
+  FullScaleSpec full_scale;
 };
+
+// The Froude scale lambda of a scene: <full_scale><lambda>, else the inverse of the vessel's mesh scale (a hull
+// given at full scale and scaled down by <vessel><scale> 0.025 is a 1:40 model), else 1.
+inline double froudeLambda(const SceneSettings& s) {
+  if (s.full_scale.lambda) return *s.full_scale.lambda;
+  return s.vessel.present && s.vessel.scale > 0 ? 1.0 / s.vessel.scale : 1.0;
+}
 
 // ---- <output> ----
 struct OutputSettings {

@@ -12,6 +12,7 @@
 #include "kernels/parallel.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/reference_speed.hpp"
+#include "scenarios/vessel_control/carriage.hpp"
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
 #include "solver/contact_solver.hpp"
@@ -54,6 +55,7 @@ struct Simulation::Stages {
   double towed_distance_m = 0;
   Eigen::Vector3d current0_mps = Eigen::Vector3d::Zero();
   std::int64_t fractures_total = 0;
+  double last_output_s = 0;   // wall time of the previous step's output stage (see step(), 7.)
 };
 
 Simulation::Simulation(const Scenario& scenario, const SimulationOptions& options)
@@ -193,9 +195,11 @@ void Simulation::step() {
   // 1. External loads and velocity integration (Sec. 5.3, 5.6).
   applyExternalLoads(dt);
   if (w.carriage >= 0) {
-    // Towing stops after the given distance (Sec. 4.2).
+    // Towing ends after the given distance (Sec. 4.2), braking over <stop_time_s> (vessel_control/carriage.hpp).
     RigidBody& c = w.bodies[static_cast<std::size_t>(w.carriage)];
-    if (s.towed_distance_m >= scenario_.scene.type.towing.distance_m) c.velocity_mps.setZero();
+    const double speed = c.velocity_mps.norm();
+    if (speed > 0)
+      c.velocity_mps *= carriageSpeedNext_mps(scenario_.scene.type.towing, s.towed_distance_m, speed, dt) / speed;
     s.towed_distance_m += c.velocity_mps.norm() * dt;
   }
   integrateVelocities(w, dt);
@@ -267,12 +271,16 @@ void Simulation::step() {
 
   // 7. Output.
   if (s.writer) {
-    record_.stage_time_s = stage;   // this step's output time is recorded with the next step
+    // A step's output time is known only after its row is written: each row carries the previous step's
+    // (row 1 holds 0), so /timings/output_s sums to the run's output time less the last step's.
+    record_.stage_time_s = stage;
+    record_.stage_time_s[kOutput] = s.last_output_s;
     s.writer->writeStep(record_);
     if (s.writer->snapshotDue(w.step)) s.writer->writeSnapshot(w);
   }
   auto t8 = Clock::now();
   stage[kOutput] = seconds(t7, t8);
+  s.last_output_s = stage[kOutput];
   record_.stage_time_s = stage;
   for (int k = 0; k < 8; ++k) stage_total_s_[static_cast<std::size_t>(k)] += stage[static_cast<std::size_t>(k)];
 }

@@ -158,6 +158,7 @@ void readSimulationType(XmlElement& e, SimulationType& t) {
     if (!w->number("speed_mps", t.towing.speed_mps, positive()))
       w->failAt("speed_mps", "is required for towing; expected the carriage speed > 0 [m/s]");
     w->number("distance_m", t.towing.distance_m, positive());
+    w->number("stop_time_s", t.towing.stop_time_s, nonNegative());
     double h = 0;
     if (w->number("joint_height_m", h, anyValue())) t.towing.joint_height_m = h;
     w->number("carriage_height_m", t.towing.carriage_height_m, nonNegative());
@@ -197,6 +198,13 @@ void readSimulationType(XmlElement& e, SimulationType& t) {
   e.finish();
 }
 
+void readFullScale(XmlElement& e, FullScaleSpec& f) {
+  double lambda = 0;
+  if (e.number("lambda", lambda, closed(1e-6, 1e6))) f.lambda = lambda;
+  e.number("water_density_kgpm3", f.water_density_kgpm3, closed(1, 1e5));
+  e.finish();
+}
+
 }  // namespace
 
 void readSceneSection(XmlElement& e, SceneSettings& s, const std::string& base_dir) {
@@ -208,6 +216,7 @@ void readSceneSection(XmlElement& e, SceneSettings& s, const std::string& base_d
   if (auto c = e.child("contact")) readContact(*c, s.contact);
   if (auto f = e.child("ice_field")) readIceField(*f, s.ice_field, base_dir);
   if (auto t = e.child("simulation_type")) readSimulationType(*t, s.type);
+  if (auto f = e.child("full_scale")) readFullScale(*f, s.full_scale);
   e.finish();
 }
 

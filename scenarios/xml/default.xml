@@ -7,7 +7,7 @@
   broken model ice: 75 % concentration, floes 0.5-2 m (20-80 m full scale), 3.75 cm thick (1.5 m full
   scale), model-ice strengths (sigma_f 30 kPa, sigma_c 60 kPa, E 60 MPa). Fracture is on: the bow crushes,
   splits and bends floes. Results: icetank-out/ (result.h5 with the loads, snapshots and fracture events;
-  timeseries.csv; result.xdmf for ParaView); tools/run-default.sh also draws a picture of the final state.
+  timeseries.csv; result.xmf for ParaView); tools/run-default.sh also draws a picture of the final state.
 -->
 <scenario>
   <description>Oblique towing of a model-scale drillship in managed ice (75 %), fracture on</description>

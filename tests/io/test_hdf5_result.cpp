@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -164,11 +165,55 @@ TEST_CASE("every time series, counter and timing dataset carries its units attri
       ++n;
     }
   }
-  CHECK(n == 2 + 21 + 10 + 8);   // time, step, 21 vectors (8 of the hull load split); 10 counters; 8 stage timings
+  CHECK(n == 2 + 22 + 10 + 8);   // time, step, 22 vectors (8 of the hull load split); 10 counters; 8 stage timings
   CHECK(r.series("/timeseries/contact_force_N").units == "N");
   CHECK(r.series("/timeseries/velocity_mps").units == "m/s");
   CHECK(r.series("/counters/kinetic_energy_J").units == "J");
   CHECK(r.series("/timings/broad_phase_s").units == "s");
+}
+
+TEST_CASE("every dataset of a result file, snapshots and vessel included, carries units", "[io][hdf5]") {
+  const std::string dir = tempDir("units_everywhere");
+  std::vector<StepRecord> written = {record(1), record(2)};
+  {
+    ResultWriter w(scenario(), dir, 1);
+    for (const StepRecord& r : written) w.writeStep(r);
+    FractureEvent e;
+    e.children_ids = {4, 5};
+    w.writeFractureEvents({e});
+    World world = smallWorld();
+    world.level_ice.emplace_back();
+    world.level_ice.back().outline_m = {{0, 0}, {1, 0}, {1, 1}};
+    w.writeSnapshot(world);
+    w.writeSummary(RunSummary{});
+  }
+  const Hdf5File h(dir + "/result.h5", Hdf5File::Mode::ReadOnly);
+  std::vector<std::string> datasets, missing;
+  std::function<void(const std::string&)> walk = [&](const std::string& g) {
+    for (const std::string& name : h.listGroup(g)) {
+      const std::string p = (g == "/" ? "" : g) + "/" + name;
+      if (!h.isDataset(p)) {
+        walk(p);
+        continue;
+      }
+      datasets.push_back(p);
+      if (!h.hasAttribute(p, "units") || h.stringAttribute(p, "units").empty()) missing.push_back(p);
+    }
+  };
+  walk("/");
+  CAPTURE(missing);
+  CHECK(missing.empty());
+  // The walk saw each kind: series, counters, timings, events, snapshot floes and vessel pose, vessel geometry.
+  for (const char* p : {"/timeseries/hull_force_N", "/counters/floes", "/timings/output_s", "/events/fracture/load_N",
+                        "/snapshots/000100/vertices_m", "/snapshots/000100/vessel_position_m",
+                        "/snapshots/000100/level_ice_vertices_m", "/vessel/fluid_triangles"})
+    CHECK(std::find(datasets.begin(), datasets.end(), p) != datasets.end());
+  CHECK(h.stringAttribute("/snapshots/000100/velocity_mps", "units") == "m/s");
+  CHECK(h.stringAttribute("/vessel/piece_vertices_m", "units") == "m");
+  // The CSV's hull_force_* under the same name: the joint force, bit for bit.
+  const auto hull = h.read<double>("/timeseries/hull_force_N"), joint = h.read<double>("/timeseries/joint_force_N");
+  CHECK(hull == joint);
+  CHECK(hull.at(3) == written[1].joint_force_N.x());
 }
 
 TEST_CASE("the scenario text and build information are stored as root attributes", "[io][hdf5]") {
