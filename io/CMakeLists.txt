@@ -10,6 +10,7 @@ target_sources(icetank_io PRIVATE floe_file.cpp detail/text_number.cpp detail/in
 target_link_libraries(icetank_io PRIVATE CGAL::CGAL)
 # Output (CSV, HDF5 result + reader, XDMF, PNG quick-look render).
 target_sources(icetank_io PRIVATE csv_writer.cpp hdf5_file.cpp detail/hdf5_checked_read.cpp result_writer.cpp
+                                  froude_scaling.cpp
                                   result_reader.cpp detail/result_layout.cpp xdmf_writer.cpp png_writer.cpp
                                   top_view_render.cpp)
 target_link_libraries(icetank_io PRIVATE ZLIB::ZLIB CGAL::CGAL)
