@@ -18,6 +18,17 @@ class UsageError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// An option the command does not know; main() adds "did you mean" from the command's help text
+// (apps/command_help.hpp) and exits with 2.
+class UnknownOption : public UsageError {
+ public:
+  explicit UnknownOption(const std::string& option) : UsageError("unknown option '" + option + "'"), option_(option) {}
+  const std::string& option() const { return option_; }
+
+ private:
+  std::string option_;
+};
+
 // The value after option args[i] (advancing i), or a UsageError "--out needs a value".
 const std::string& optionValue(const Args& args, std::size_t& i);
 

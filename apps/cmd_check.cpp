@@ -1,6 +1,7 @@
 // icetank check SCENARIO.xml|NAME [--set PATH=VALUE ...]: reads and validates a scenario, sets the run up as
 // `run` does (meshes, mass, ice field, every validation), short of stepping and writing output, and prints a
 // one-paragraph summary, or the first error (exit 1).
+#include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
 #include "io/input_error.hpp"
 #include "io/scenario_reader.hpp"
@@ -81,19 +82,17 @@ int checkCommand(const Args& args) {
   std::string input;
   std::vector<ScenarioOverride> overrides;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--help" || args[i] == "-h") {
-      usage();
-      return 0;
-    }
-    if (args[i] == "--set" && i + 1 < args.size()) {
-      const std::string& kv = args[++i];
+    if (args[i] == "--set") {
+      const std::string& kv = optionValue(args, i);
       const auto eq = kv.find('=');
       if (eq == std::string::npos) {
         std::cerr << "icetank check: --set expects PATH=VALUE, got '" << kv << "'\n";
         return 2;
       }
       overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (input.empty() && args[i].rfind("--", 0) != 0) {
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UnknownOption(args[i]);
+    } else if (input.empty()) {
       input = args[i];
     } else {
       std::cerr << "icetank check: unexpected argument '" << args[i] << "'\n";

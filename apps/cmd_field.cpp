@@ -37,14 +37,8 @@ int fieldCommand(const Args& args) {
     else if (a == "--floes") floes_path = optionValue(args, i);
     else if (a == "--threads") threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
     else if (a == "--seed") seed = unsignedOption(a, optionValue(args, i)), seed_given = true;
-    else if (a == "--help" || a == "-h") {
-      usage();
-      return 0;
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "icetank field: unknown option " << a << "\n";
-      usage();
-      return 2;
-    } else if (scenario_arg.empty()) {
+    else if (!a.empty() && a[0] == '-') throw UnknownOption(a);
+    else if (scenario_arg.empty()) {
       scenario_arg = a;
     } else {
       std::cerr << "icetank field: more than one scenario given ('" << scenario_arg << "', '" << a << "')\n";

@@ -13,7 +13,7 @@ int infoCommand(const Args& args) {
   int threads = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a != "--threads") throw UsageError("unknown argument '" + a + "'; expected [--threads N]");
+    if (a != "--threads") throw UnknownOption(a);
     threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
   }
   Runtime runtime(threads);

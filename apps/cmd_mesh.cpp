@@ -22,7 +22,9 @@ int inspect(const Args& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--scale") {
       scale = numberOption("--scale", optionValue(args, i), 0, std::numeric_limits<double>::infinity(), true);
-    } else if (path.empty() && args[i].rfind("--", 0) != 0) {
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UnknownOption(args[i]);
+    } else if (path.empty()) {
       path = args[i];
     } else {
       std::cerr << "icetank mesh inspect: unexpected argument '" << args[i] << "'\n";

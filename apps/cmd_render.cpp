@@ -1,10 +1,13 @@
 // icetank render RESULT.h5 --time T --png FILE.png [--every N] [--width PX] [--color generation|speed|id]
+// icetank render RESULT.h5 --movie FILE.mp4 [--every N] [--fps F] ...
 //
 // Quick-look top view of a result file (issue 8): the snapshot nearest to T, or with --every N every Nth
-// snapshot as a numbered sequence FILE_000000.png, FILE_000001.png, ... that ffmpeg turns into a film:
-//   ffmpeg -framerate 25 -i FILE_%06d.png -pix_fmt yuv420p film.mp4
+// snapshot as a numbered sequence FILE_000000.png, FILE_000001.png, ..., or with --movie a film of every
+// (Nth) snapshot encoded by ffmpeg (apps/movie_encoder.hpp: H.264, yuv420p, even dimensions; issue 17).
 #include "apps/cli_values.hpp"
+#include "apps/command_help.hpp"
 #include "apps/commands.hpp"
+#include "apps/movie_encoder.hpp"
 #include "io/png_writer.hpp"
 #include "io/result_reader.hpp"
 #include "io/top_view_render.hpp"
@@ -13,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -23,14 +27,7 @@ namespace {
 constexpr std::int64_t kMaxEvery = 1'000'000'000;   // a stride beyond any snapshot count
 
 int usage(const std::string& problem) {
-  std::cerr << "icetank render: " << problem << "\n"
-            << "usage: icetank render RESULT.h5 --time T --png FILE.png [--every N] [--width PX]\n"
-            << "                      [--color generation|speed|id] [--speed-max V]\n"
-            << "  --time T       seconds >= 0; the snapshot nearest to T is drawn\n"
-            << "  --every N      (N >= 1) instead of --time: every Nth snapshot, as FILE_000000.png, FILE_000001.png, ...\n"
-            << "  --width PX     image width, 8..20000 pixels (default 1200; the height follows the tank)\n"
-            << "  --color        floe colouring (default generation)\n"
-            << "  --speed-max V  top of the speed colour scale [m/s] (default: each snapshot's maximum)\n";
+  std::cerr << "icetank render: " << problem << "\n" << findCommandHelp("render")->text;
   return 2;
 }
 
@@ -46,21 +43,25 @@ std::string sequenceName(const std::string& png, std::size_t k) {
 }  // namespace
 
 int renderCommand(const Args& args) {
-  std::string result, png;
+  std::string result, png, movie;
+  double fps = 25;
   std::optional<double> time_s;
   std::int64_t every = 0;
   RenderOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
-    if (a == "--help" || a == "-h") return usage("top view of a result file as PNG"), 0;
     if ((a == "--time" || a == "--png" || a == "--every" || a == "--width" || a == "--color" ||
-         a == "--speed-max") && !has_value)
+         a == "--speed-max" || a == "--movie" || a == "--fps") && !has_value)
       return usage(a + " needs a value");
     if (a == "--time") {
       time_s = numberOption(a, args[++i], 0);
     } else if (a == "--png") {
       png = args[++i];
+    } else if (a == "--movie") {
+      movie = args[++i];
+    } else if (a == "--fps") {
+      fps = numberOption(a, args[++i], 0, 240, true);
     } else if (a == "--every") {
       every = integerOption(a, args[++i], 1, kMaxEvery);
     } else if (a == "--width") {
@@ -74,7 +75,7 @@ int renderCommand(const Args& args) {
     } else if (a == "--speed-max") {
       options.speed_max_mps = numberOption(a, args[++i], 0, std::numeric_limits<double>::infinity(), true);
     } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + a + "'");
+      throw UnknownOption(a);
     } else if (result.empty()) {
       result = a;
     } else {
@@ -82,9 +83,13 @@ int renderCommand(const Args& args) {
     }
   }
   if (result.empty()) return usage("no result file given");
-  if (png.empty()) return usage("--png FILE.png is required");
-  if (!time_s && every == 0) return usage("give --time T or --every N");
-  if (time_s && every > 0) return usage("--time and --every exclude each other");
+  if (!movie.empty()) {
+    if (!png.empty() || time_s) return usage("--movie excludes --png and --time (it draws every Nth snapshot)");
+  } else {
+    if (png.empty()) return usage("--png FILE.png (or --movie FILE.mp4) is required");
+    if (!time_s && every == 0) return usage("give --time T or --every N");
+    if (time_s && every > 0) return usage("--time and --every exclude each other");
+  }
 
   const ResultReader reader(result);   // Hdf5Error (caught by main) names the file if it is unreadable
   if (reader.snapshots().empty()) {
@@ -104,6 +109,20 @@ int renderCommand(const Args& args) {
   };
   if (time_s) {
     draw(reader.nearestSnapshot(*time_s), png);
+    return 0;
+  }
+  if (!movie.empty()) {
+    const std::size_t stride = every > 0 ? static_cast<std::size_t>(every) : 1;
+    std::unique_ptr<MovieEncoder> film;   // started at the first frame, whose size it takes
+    RgbImage first;
+    for (std::size_t i = 0; i < reader.snapshots().size(); i += stride) {
+      const RgbImage img = evenFrame(renderTopView(reader.readSnapshot(i), vessel, tank, options));
+      if (!film) film = std::make_unique<MovieEncoder>(movie, img.width, img.height, fps), first = img;
+      film->addFrame(img);
+    }
+    film->finish();
+    std::cout << "wrote " << movie << " (" << film->frames() << " frames of " << first.width << " x " << first.height
+              << " px at " << fps << " frames/s, H.264 yuv420p)\n";
     return 0;
   }
   std::size_t k = 0;

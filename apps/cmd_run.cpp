@@ -2,6 +2,7 @@
 // with per-stage timings, the wall-clock time and the ratio of simulated to wall time (Metrikin Sec. 6).
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
+#include "apps/progress_line.hpp"
 #include "io/input_error.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
@@ -15,19 +16,13 @@
 #include <optional>
 #include <string>
 
+#include <unistd.h>   // isatty
+
 namespace icetank::cli {
 
 namespace {
 volatile bool g_stop = false;
 extern "C" void onSignal(int) { g_stop = true; }
-
-std::string formatDuration(double s) {
-  char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
-  else std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, (int(s) % 3600) / 60);
-  return buf;
-}
 
 // A load is a result only when the solve converged (docs/solver.md): say how many steps stopped at the cap,
 // and warn when it is more than 1 % of them (the result file's /summary says the same).
@@ -61,10 +56,8 @@ int runCommand(const Args& args) {
     else if (a == "--out") out_dir = outputDirectoryOption(a, optionValue(args, i));
     else if (a == "--steps") steps = integerOption(a, optionValue(args, i), 1, kMaxSteps);
     else if (a == "--quiet") quiet = true;
-    else if (!a.empty() && a[0] == '-') {
-      std::cerr << "icetank run: unknown option " << a << "\n";
-      return 2;
-    } else scenario_arg = a;
+    else if (!a.empty() && a[0] == '-') throw UnknownOption(a);   // main() suggests the nearest option
+    else scenario_arg = a;
   }
   if (scenario_arg.empty()) {
     std::cerr << "usage: icetank run SCENARIO.xml|NAME [--threads N] [--out DIR] [--steps N] [--quiet]\n"
@@ -102,18 +95,13 @@ int runCommand(const Args& args) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   const auto run0 = std::chrono::steady_clock::now();
-  int last_percent = -1;
+  std::fflush(stdout);   // the lines above before any progress line (ProgressLine writes through stdio)
+  ProgressLine progress_line(stdout, ::isatty(STDOUT_FILENO) == 1);   // plain lines to a file or a pipe
   auto progress = [&](std::int64_t done, std::int64_t total) {
-    const int percent = total > 0 ? static_cast<int>(100 * done / total) : 100;
-    if (quiet || percent == last_percent) return;
-    last_percent = percent;
+    if (quiet) return;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
-    const double left = done > 0 ? el * static_cast<double>(total - done) / static_cast<double>(done) : 0;
     const StepRecord& r = sim.lastRecord();
-    std::printf("\r%3d %%  t = %7.2f s  floes %lld  contacts %lld  fractures %lld  time left %s     ", percent,
-                r.time_s, static_cast<long long>(r.floes), static_cast<long long>(r.contacts),
-                static_cast<long long>(r.fractures), formatDuration(left).c_str());
-    std::fflush(stdout);
+    progress_line.update(done, total, el, {r.time_s, r.floes, r.contacts, r.fractures});
   };
   int rc = 0;
   try {
@@ -124,7 +112,7 @@ int runCommand(const Args& args) {
   }
   sim.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
-  std::printf("\n");
+  progress_line.finish();
   if (g_stop) std::cout << "stopped by signal at step " << sim.stepsDone() << "; the output is complete up to it\n";
   std::cout << "stage timings (total s, share):\n";
   double sum = 0;

@@ -63,10 +63,8 @@ int sweepCommand(const Args& args) {
     else if (a == "--retry-failed") retry_failed = true;
     else if (a == "--quiet") quiet = true;
     else if (a == "--child") child = true;   // started by the local executor: the parent has checked the plan
-    else if (!a.empty() && a[0] == '-') {
-      std::cerr << "icetank sweep: unknown option " << a << "\n" << kUsage;
-      return 2;
-    } else if (sweep_file.empty()) sweep_file = a;
+    else if (!a.empty() && a[0] == '-') throw UnknownOption(a);
+    else if (sweep_file.empty()) sweep_file = a;
     else {
       std::cerr << "icetank sweep: more than one sweep file given\n" << kUsage;
       return 2;

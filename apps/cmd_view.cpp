@@ -5,6 +5,7 @@
 // What is served is decided by apps/view_files.hpp, how by apps/view_server.hpp. SIGINT and SIGTERM stop
 // the server cleanly (exit 0), as does --max-seconds (for scripts and tests).
 #include "apps/cli_values.hpp"
+#include "apps/command_help.hpp"
 #include "apps/commands.hpp"
 #include "apps/view_files.hpp"
 #include "apps/view_server.hpp"
@@ -27,18 +28,21 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 extern "C" void onStopSignal(int) { g_stop = true; }
 
 int usage(const std::string& problem) {
-  std::cerr << "icetank view: " << problem << "\n"
-            << "usage: icetank view RESULT.h5 [--port P] [--viewer-dir DIR] [--max-seconds S]\n"
-            << "  --port P          TCP port on 127.0.0.1, 0..65535 (default 8080; 0 picks a free one)\n"
-            << "  --viewer-dir DIR  the viewer page folder (default: $ICETANK_VIEWER_DIR or the source tree's\n"
-            << "                    apps/viewer); run `npm ci` there once to fetch three.js and h5wasm\n"
-            << "  --max-seconds S   stop after S seconds (default: run until Ctrl-C or SIGTERM)\n";
+  std::cerr << "icetank view: " << problem << "\n" << findCommandHelp("view")->text;
   return 2;
 }
 
-// The source tree's viewer folder: this file lives in apps/, the page in apps/viewer/.
+// The viewer folder when --viewer-dir is not given: $ICETANK_VIEWER_DIR; else an installed page beside the
+// binary (BINDIR/../share/icetank/viewer, found from /proc/self/exe, so any install prefix works); else the
+// source tree's, for a binary run from its build folder (this file lives in apps/, the page in apps/viewer/).
 fs::path defaultViewerDir() {
   if (const char* env = std::getenv("ICETANK_VIEWER_DIR")) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = (exe.parent_path() / ICETANK_VIEWER_RELATIVE_DIR).lexically_normal();
+    if (fs::is_regular_file(installed / "index.html", ec)) return installed;
+  }
   return fs::path(__FILE__).parent_path() / "viewer";
 }
 
@@ -51,11 +55,10 @@ int viewCommand(const Args& args) {
   fs::path viewer = defaultViewerDir();
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--help" || a == "-h") return usage("browser playback of a result file"), 0;
     if (a == "--port") port = static_cast<int>(integerOption(a, optionValue(args, i), 0, 65535));
     else if (a == "--viewer-dir") viewer = optionValue(args, i);
     else if (a == "--max-seconds") max_seconds = numberOption(a, optionValue(args, i), 0, 1e9, true);
-    else if (!a.empty() && a[0] == '-') return usage("unknown option '" + a + "'");
+    else if (!a.empty() && a[0] == '-') throw UnknownOption(a);
     else if (result.empty()) result = a;
     else return usage("one result file only");
   }

@@ -18,6 +18,7 @@ int fieldCommand(const Args& args);    // icetank field SCENARIO.xml --svg FIELD
 int renderCommand(const Args& args);   // icetank render RESULT.h5 --time T --png FILE.png [--every N]
 int viewCommand(const Args& args);     // icetank view RESULT.h5 [--port P] [--max-seconds S]
 int sweepCommand(const Args& args);    // icetank sweep SWEEP.xml --out DIR [--task N] [--jobs J]
+int scaleCommand(const Args& args);    // icetank scale RESULT.h5 --to full|model --out OUT.h5
 
 
 }  // namespace icetank::cli

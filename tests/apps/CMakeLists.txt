@@ -1,4 +1,12 @@
 # tests/apps: the command line and the installed library, driven from shell scripts.
+
+# Help texts, typo suggestions and progress lines (issue 17, item 6): the apps/ sources compiled in.
+icetank_add_test_suite(test_command_line SOURCES test_command_line.cpp ${PROJECT_SOURCE_DIR}/apps/command_help.cpp
+                       ${PROJECT_SOURCE_DIR}/apps/progress_line.cpp LIBS icetank_kernels)
+# The same end to end: help on stdout with exit 0, --version, suggestions on stderr with exit 2, plain progress.
+add_test(NAME cli.help_and_typos COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_help_test.sh $<TARGET_FILE:icetank>
+         ${CMAKE_CURRENT_BINARY_DIR}/cli_help_work)
+set_tests_properties(cli.help_and_typos PROPERTIES TIMEOUT 120)
 add_test(NAME embedding.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embedding_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(embedding.find_package PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "controller calls 40")
@@ -27,3 +35,18 @@ set_tests_properties(view_server.attacks PROPERTIES TIMEOUT 120)
 add_test(NAME check_cli.refuses_what_run_refuses
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.sh $<TARGET_FILE:icetank>)
 set_tests_properties(check_cli.refuses_what_run_refuses PROPERTIES TIMEOUT 300)
+
+# tools/plot_results.py (issue 17): default window first contact .. braking start, --tare, exceedance only
+# with a threshold. Debian's python3 with h5py and numpy; a synthetic file, no simulation.
+add_test(NAME plot_results.window_and_tare COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_results_test.py
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_results_work)
+set_tests_properties(plot_results.window_and_tare PROPERTIES TIMEOUT 60)
+
+# icetank render --movie through ffmpeg, decoded by ffprobe (issue 17); skipped when ffmpeg is not installed.
+add_test(NAME render.movie_ffprobe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_movie_test.sh $<TARGET_FILE:icetank>
+         $<TARGET_FILE:hdf5_bench> ${CMAKE_CURRENT_BINARY_DIR}/render_movie_work)
+set_tests_properties(render.movie_ffprobe PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# cmake --install puts the viewer page beside the binary, where the installed `icetank view` finds it (issue 17).
+add_test(NAME view.installed_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_viewer_test.sh ${PROJECT_BINARY_DIR}
+         $<TARGET_FILE:hdf5_bench> ${CMAKE_CURRENT_BINARY_DIR}/install_viewer_work)
+set_tests_properties(view.installed_page PROPERTIES TIMEOUT 300)
