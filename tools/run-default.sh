@@ -8,5 +8,5 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$root/icetank-out"
 "$root/build/apps/icetank" run default --out "$out" "$@"
 "$root/build/apps/icetank" render "$out/result.h5" --time 1e9 --png "$out/final.png"
-/usr/bin/python3 "$root/tools/plot_results.py" "$out/result.h5" --out "$out" --skip 2
+/usr/bin/python3 "$root/tools/plot_results.py" "$out/result.h5" --out "$out"
 echo "picture of the final state: $out/final.png; load plots and statistics above; data: $out/result.h5"
