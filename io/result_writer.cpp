@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <utility>
 #include <filesystem>
 #include <system_error>
 
@@ -235,6 +236,7 @@ ResultWriter::ResultWriter(const Scenario& scenario, const std::string& out_dir,
   h.setAttribute("/tank", "depth_m", scenario_.scene.tank.depth_m);
   h.setAttribute("/tank", "walls", std::int64_t{scenario_.scene.tank.walls ? 1 : 0});
   writeRigAndScale();
+  writeTankGeometry();
   h.createGroup("/snapshots");
   createTimeSeries();
   h.flush();
@@ -267,6 +269,28 @@ void ResultWriter::writeRigAndScale() {
   h.setAttribute("/scale", "lambda", froudeLambda(scene));
   h.setAttribute("/scale", "model_water_density_kgpm3", scene.fluid.density_kgpm3);
   h.setAttribute("/scale", "full_water_density_kgpm3", scene.full_scale.water_density_kgpm3);
+}
+
+// The tank for the XDMF file: its four walls (part 0, when the tank has walls) from the floor z = -depth up
+// to the water line, and the water plane z = 0 (part 1), as quads over the eight corners.
+void ResultWriter::writeTankGeometry() {
+  Hdf5File& h = *h5_;
+  const TankSpec& t = scenario_.scene.tank;
+  const double L = t.length_m, W = t.width_m, D = t.depth_m;
+  const std::vector<double> corners = {0, -W / 2, -D, L, -W / 2, -D, L, W / 2, -D, 0, W / 2, -D,
+                                       0, -W / 2, 0,  L, -W / 2, 0,  L, W / 2, 0,  0, W / 2, 0};
+  std::vector<std::int64_t> quads = {4, 5, 6, 7}, part = {1};
+  if (t.walls) {
+    quads.insert(quads.end(), {0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 3, 0, 4, 7});
+    part.insert(part.end(), {0, 0, 0, 0});
+  }
+  h.writeDataset("/tank/xdmf_vertices_m", corners, 3);
+  h.writeDataset("/tank/xdmf_quads", quads, 4);
+  h.writeDataset("/tank/xdmf_part", part, 1);
+  h.setAttribute("/tank/xdmf_vertices_m", "units", std::string("m"));
+  h.setAttribute("/tank/xdmf_quads", "units", std::string("1"));
+  h.setAttribute("/tank/xdmf_part", "units", std::string("0 wall, 1 water plane"));
+  xdmf_->setTank({8, part.size()});
 }
 
 void ResultWriter::createTimeSeries() {
@@ -424,6 +448,32 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
     h.setAttribute(g + "/vessel_position_m", "units", std::string("m"));
     h.setAttribute(g + "/vessel_orientation", "units", std::string("1"));
     h.setAttribute(g + "/vessel_velocity_mps", "units", std::string("m/s"));
+    // The fluid mesh at this pose, world frame, for the XDMF vessel grid.
+    if (!vessel_fluid_body_m_.empty()) {
+      std::vector<double> world(vessel_fluid_body_m_.size());
+      for (std::size_t k = 0; k + 2 < world.size(); k += 3) {
+        const Eigen::Vector3d b(vessel_fluid_body_m_[k], vessel_fluid_body_m_[k + 1], vessel_fluid_body_m_[k + 2]);
+        const Eigen::Vector3d w = s.vessel_position_m + s.vessel_orientation * b;
+        world[k] = w.x(), world[k + 1] = w.y(), world[k + 2] = w.z();
+      }
+      put("vessel_fluid_vertices_m", world, 3, "m");
+    }
+  }
+  if (pending_contacts_step_ == s.step) {
+    const VesselContactRecord& c = pending_contacts_;
+    const std::string cg = g + "/vessel_contacts";
+    h.createGroup(cg);
+    h.setAttribute(cg, "contacts", static_cast<std::int64_t>(c.size()));
+    put("vessel_contacts/point_m", c.point_m, 3, "m");
+    put("vessel_contacts/normal", c.normal, 3, "1");
+    put("vessel_contacts/normal_force_N", c.normal_force_N, 1, "N");
+    put("vessel_contacts/friction_force_N", c.friction_force_N, 3, "N");
+    put("vessel_contacts/depth_m", c.depth_m, 1, "m");
+    put("vessel_contacts/crushing_limited", c.crushing_limited, 1, "1");
+    put("vessel_contacts/partner", c.partner, 1, "0 floe, 1 level ice, 2 wall, 3 other");
+    put("vessel_contacts/floe_id", c.floe_id, 1, "1");
+    pending_contacts_ = {};
+    pending_contacts_step_ = -1;
   }
   if (s.level_ice_offset.size() > 1) {
     put("level_ice_vertices_m", s.level_ice_vertices_m, 2, "m");
@@ -431,7 +481,10 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
   }
   appendPending();   // the time series up to this step, so the snapshot never runs ahead of them
   h.flush();
-  if (xdmf_) xdmf_->add({g, s.time_s, n, n_vertices, topo.size()});
+  const bool vessel_grid = s.has_vessel && !vessel_fluid_body_m_.empty();
+  if (xdmf_)
+    xdmf_->add({g, s.time_s, n, n_vertices, topo.size(), vessel_grid ? vessel_fluid_body_m_.size() / 3 : 0,
+                vessel_grid ? vessel_fluid_triangles_ : 0});
 }
 
 void ResultWriter::writeVesselGeometry(const VesselGeometry& v) {
@@ -455,6 +508,15 @@ void ResultWriter::writeVesselGeometry(const VesselGeometry& v) {
   put("footprint_offset", v.footprint_offset, 1, "1");
   put("fluid_vertices_m", v.fluid_vertices_m, 3, "m");
   put("fluid_triangles", v.fluid_triangles, 3, "1");
+  if (!v.fluid_triangles.empty()) {
+    vessel_fluid_body_m_ = v.fluid_vertices_m;
+    vessel_fluid_triangles_ = v.fluid_triangles.size() / 3;
+  }
+}
+
+void ResultWriter::setVesselContacts(std::int64_t step, VesselContactRecord contacts) {
+  pending_contacts_ = std::move(contacts);
+  pending_contacts_step_ = step;
 }
 
 void ResultWriter::writeFractureEvents(const std::vector<FractureEvent>& events) {

@@ -105,6 +105,8 @@ class ResultWriter {
   void writeSnapshot(const FloeSnapshot& snapshot);
   void writeVesselGeometry(const VesselGeometry& geometry);   // /vessel, once (the first snapshot does it)
   void writeFractureEvents(const std::vector<FractureEvent>& events);   // buffered, appended at flush
+  // The vessel's contacts of `step`, written into that step's snapshot (…/vessel_contacts) when it is taken.
+  void setVesselContacts(std::int64_t step, VesselContactRecord contacts);
   void writeSummary(const RunSummary& summary);           // /summary attributes, then flush
   void flush();                                           // buffered rows to HDF5, H5Fflush, CSV fflush
   void close();                                           // flush, final XDMF, close files; idempotent
@@ -117,6 +119,7 @@ class ResultWriter {
  private:
   void createTimeSeries();
   void writeRigAndScale();
+  void writeTankGeometry();
   void appendPending();
 
   Scenario scenario_;   // copy: the output settings and the source path outlive the caller's object
@@ -129,6 +132,10 @@ class ResultWriter {
   std::uint64_t event_children_total_ = 0;
   std::int64_t steps_written_ = 0;
   bool vessel_written_ = false;
+  std::vector<double> vessel_fluid_body_m_;   // the fluid mesh in the body frame, moved to each snapshot's pose
+  std::uint64_t vessel_fluid_triangles_ = 0;
+  VesselContactRecord pending_contacts_;
+  std::int64_t pending_contacts_step_ = -1;
   bool closed_ = false;
 };
 

@@ -58,6 +58,21 @@ struct StepRecord {
 inline constexpr std::array<const char*, 8> kStageNames = {
     "external_loads", "broad_phase", "narrow_phase", "crushing", "solve", "integrate", "fracture", "output"};
 
+// The vessel's contacts of one step (issue 17, item 2), written with a snapshot: the paper's viewer shows
+// them (Metrikin Fig. 29d). World frame; every load is the load ON the vessel (docs/output.md).
+struct VesselContactRecord {
+  enum Partner : std::uint8_t { Floe = 0, LevelIce = 1, Wall = 2, Other = 3 };
+  std::vector<double> point_m;            // 3C: the contact point on the vessel
+  std::vector<double> normal;             // 3C: unit, the direction of the normal force on the vessel
+  std::vector<double> normal_force_N;     // C: >= 0 (normal impulse of the step / dt)
+  std::vector<double> friction_force_N;   // 3C: tangential, on the vessel
+  std::vector<double> depth_m;            // C: penetration at detection
+  std::vector<std::uint8_t> crushing_limited;   // C: 1 when the normal impulse reached its crushing limit
+  std::vector<std::uint8_t> partner;            // C: Partner
+  std::vector<std::uint64_t> floe_id;           // C: the floe's id; 2^64 - 1 when the partner is no floe
+  std::size_t size() const { return normal_force_N.size(); }
+};
+
 // A fracture event (Sec. 5.5), recorded in the output.
 struct FractureEvent {
   double time_s = 0;

@@ -34,7 +34,8 @@ void dataItem(std::ostringstream& o, const std::string& indent, const std::strin
 
 }  // namespace
 
-std::string xdmfText(const std::string& h5_file_name, const std::vector<XdmfSnapshotEntry>& entries) {
+std::string xdmfText(const std::string& h5_file_name, const std::vector<XdmfSnapshotEntry>& entries,
+                     const XdmfTankEntry& tank) {
   const std::string h5 = xmlEscape(h5_file_name);
   std::ostringstream o;
   o.precision(17);
@@ -72,8 +73,44 @@ std::string xdmfText(const std::string& h5_file_name, const std::vector<XdmfSnap
     }
     o << "      </Grid>\n";
   }
-  o << "    </Grid>\n"
-    << "  </Domain>\n"
+  o << "    </Grid>\n";
+  // The vessel: its fluid mesh at each snapshot's pose (vertices moved to the world frame by the writer).
+  bool any_vessel = false;
+  for (const XdmfSnapshotEntry& e : entries) any_vessel = any_vessel || (e.vessel_vertices > 0 && e.vessel_triangles > 0);
+  if (any_vessel) {
+    o << "    <Grid Name=\"vessel\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    const std::string in = "          ";
+    for (const XdmfSnapshotEntry& e : entries) {
+      if (e.vessel_vertices == 0 || e.vessel_triangles == 0) continue;
+      const std::string g = xmlEscape(e.group);
+      o << "      <Grid Name=\"vessel_" << g.substr(g.find_last_of('/') + 1) << "\" GridType=\"Uniform\">\n"
+        << "        <Time Value=\"" << e.time_s << "\"/>\n"
+        << "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << e.vessel_triangles << "\">\n";
+      dataItem(o, in, std::to_string(e.vessel_triangles) + " 3", "UInt", 4, h5, "/vessel/fluid_triangles");
+      o << "        </Topology>\n"
+        << "        <Geometry GeometryType=\"XYZ\">\n";
+      dataItem(o, in, std::to_string(e.vessel_vertices) + " 3", "Float", 8, h5, g + "/vessel_fluid_vertices_m");
+      o << "        </Geometry>\n"
+        << "      </Grid>\n";
+    }
+    o << "    </Grid>\n";
+  }
+  // The tank: static, so ParaView shows it at every time.
+  if (tank.quads > 0) {
+    const std::string in = "        ";
+    o << "    <Grid Name=\"tank\" GridType=\"Uniform\">\n"
+      << "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << tank.quads << "\">\n";
+    dataItem(o, in, std::to_string(tank.quads) + " 4", "Int", 8, h5, "/tank/xdmf_quads");
+    o << "      </Topology>\n"
+      << "      <Geometry GeometryType=\"XYZ\">\n";
+    dataItem(o, in, std::to_string(tank.vertices) + " 3", "Float", 8, h5, "/tank/xdmf_vertices_m");
+    o << "      </Geometry>\n"
+      << "      <Attribute Name=\"part\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+    dataItem(o, in, std::to_string(tank.quads), "Int", 8, h5, "/tank/xdmf_part");
+    o << "      </Attribute>\n"
+      << "    </Grid>\n";
+  }
+  o << "  </Domain>\n"
     << "</Xdmf>\n";
   return o.str();
 }
@@ -92,7 +129,7 @@ void XdmfWriter::write() const {
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("XDMF: cannot open '" + tmp + "' for writing");
-    f << xdmfText(h5_file_name_, entries_);
+    f << xdmfText(h5_file_name_, entries_, tank_);
     if (!f) throw std::runtime_error("XDMF: writing '" + tmp + "' failed");
   }
   if (std::rename(tmp.c_str(), path_.c_str()) != 0)

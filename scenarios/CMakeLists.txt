@@ -17,6 +17,7 @@ add_custom_command(OUTPUT ${_embed}
 add_library(icetank_scenarios STATIC
   builtin.cpp
   ${_embed}
+  vessel_contact_output.cpp
   vessel_control/carriage.cpp
   vessel_control/dp_controller.cpp
   vessel_control/mooring.cpp

@@ -12,6 +12,7 @@
 #include "kernels/parallel.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/reference_speed.hpp"
+#include "scenarios/vessel_contact_output.hpp"
 #include "scenarios/vessel_control/carriage.hpp"
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
@@ -250,6 +251,9 @@ void Simulation::step() {
   record_.solver_converged = stats.converged;
   if (!stats.converged) ++solver_capped_steps_;
   recordVesselChannels();
+  // A snapshot step's vessel contacts, before fracture renumbers the floes (issue 17).
+  if (s.writer && s.writer->snapshotDue(w.step))
+    s.writer->setVesselContacts(w.step, collectVesselContacts(w, s.contacts, dt));
 
   // 6. Fracture as one deferred batch (Sec. 5.5).
   record_.fractures = 0;

@@ -50,3 +50,7 @@ set_tests_properties(render.movie_ffprobe PROPERTIES TIMEOUT 120 SKIP_RETURN_COD
 add_test(NAME view.installed_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_viewer_test.sh ${PROJECT_BINARY_DIR}
          $<TARGET_FILE:hdf5_bench> ${CMAKE_CURRENT_BINARY_DIR}/install_viewer_work)
 set_tests_properties(view.installed_page PROPERTIES TIMEOUT 300)
+# The XDMF file in ParaView's own reader (issue 17): floes, vessel, tank at two times; skipped without pvpython.
+add_test(NAME xdmf.paraview_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_paraview_test.sh $<TARGET_FILE:icetank>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/xdmf_paraview_work)
+set_tests_properties(xdmf.paraview_reader PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)

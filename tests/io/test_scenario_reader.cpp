@@ -136,6 +136,10 @@ TEST_CASE("every element of the full example lands in its Scenario field", "[io]
   REQUIRE(type.towing.joint_height_m);
   CHECK(*type.towing.joint_height_m == 0.1);
   CHECK(type.towing.carriage_height_m == 1.5);
+  CHECK(type.towing.stop_time_s == 3);
+  REQUIRE(s.scene.full_scale.lambda);
+  CHECK(*s.scene.full_scale.lambda == 40);
+  CHECK(s.scene.full_scale.water_density_kgpm3 == 1030);
   const auto& o = s.output;
   CHECK(o.directory == "out/towing");
   CHECK(o.csv_file == "loads.csv");

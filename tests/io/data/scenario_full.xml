@@ -97,10 +97,15 @@
       <towing>
         <speed_mps>0.25</speed_mps>
         <distance_m>15</distance_m>
+        <stop_time_s>3</stop_time_s>
         <joint_height_m>0.1</joint_height_m>
         <carriage_height_m>1.5</carriage_height_m>
       </towing>
     </simulation_type>
+    <full_scale>
+      <lambda>40</lambda>
+      <water_density_kgpm3>1030</water_density_kgpm3>
+    </full_scale>
   </scene>
   <output>
     <directory>out/towing</directory>
