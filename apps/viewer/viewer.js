@@ -1,11 +1,16 @@
 // icetank result playback: loads /result.h5 (or ?file=URL) with h5wasm, draws floes, vessel and tank with
-// three.js, plays the snapshots back and plots the hull load with a time cursor.
-// State for tests and the console: window.icetankViewer (ready, snapshotIndex, snapshotCount, floesDrawn).
+// three.js, plays the snapshots back and plots the hull load with a time cursor. At each snapshot the vessel's
+// contacts (.../vessel_contacts, docs/output.md) are drawn as arrows of the normal force on the hull, their
+// length in proportion to the force (the largest of the snapshot 0.3 vessel lengths), red where the contact
+// is at its crushing limit, yellow elsewhere (Metrikin 2014, Fig. 29d).
+// State for tests and the console: window.icetankViewer (ready, snapshotIndex, snapshotCount, floesDrawn,
+// contactsDrawn).
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import h5wasm from "h5wasm";
 
-const state = { ready: false, error: null, snapshotIndex: 0, snapshotCount: 0, floesDrawn: 0, time_s: 0, playing: false };
+const state = { ready: false, error: null, snapshotIndex: 0, snapshotCount: 0, floesDrawn: 0, contactsDrawn: 0,
+                time_s: 0, playing: false };
 window.icetankViewer = state;
 const $ = (id) => document.getElementById(id);
 
@@ -51,6 +56,8 @@ const floeMaterial = new THREE.MeshBasicMaterial({ vertexColors: true, side: THR
 let floeMesh = null;
 const vessel = new THREE.Group();
 scene.add(vessel);
+let contactArrows = null;   // THREE.LineSegments of the current snapshot's contact forces
+let vesselLength_m = 1;     // arrow scale: the fluid mesh's extent (set in buildVessel)
 
 function resize() {
   const w = container.clientWidth, h = container.clientHeight;
@@ -98,6 +105,9 @@ function buildVessel() {
   if (tri && tri.length) {
     const v = values(file, "/vessel/fluid_vertices_m"), pos = [];
     for (const k of tri) pos.push(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+    let lo = Infinity, hi = -Infinity;
+    for (let k = 0; k < v.length; k += 3) { lo = Math.min(lo, v[k]); hi = Math.max(hi, v[k]); }
+    if (hi > lo) vesselLength_m = hi - lo;
     vesselParts.fluid = vesselMesh(pos, 0xe8e8e8);   // fluid meshes in white, as the paper's viewer
   }
   const v = values(file, "/vessel/piece_vertices_m"), pvo = values(file, "/vessel/piece_vertex_offset");
@@ -190,10 +200,48 @@ function showSnapshot(i) {
     vessel.position.set(vp[0], vp[1], vp[2]);
     vessel.quaternion.set(vq[0], vq[1], vq[2], vq[3]);   // stored x, y, z, w
   }
+  showContacts(g);
   state.time_s = s.time_s;
   $("scrub").value = String(i);
   $("clock").textContent = `t = ${s.time_s.toFixed(2)} s   step ${s.step}   ${n} floes   (${i + 1}/${snapshots.length})`;
   drawPlot();
+}
+
+// The snapshot's vessel contacts as arrows along the normal force on the hull, ending at the contact point.
+function showContacts(g) {
+  if (contactArrows) { scene.remove(contactArrows); contactArrows.geometry.dispose(); contactArrows = null; }
+  state.contactsDrawn = 0;
+  const p = values(file, g + "/vessel_contacts/point_m"), n = values(file, g + "/vessel_contacts/normal");
+  const f = values(file, g + "/vessel_contacts/normal_force_N");
+  const limited = values(file, g + "/vessel_contacts/crushing_limited");
+  if (!p || !n || !f || !f.length) return;
+  let fmax = 0;
+  for (const x of f) fmax = Math.max(fmax, x);
+  const scale = fmax > 0 ? 0.3 * vesselLength_m / fmax : 0;
+  const pos = new Float32Array(6 * f.length), col = new Float32Array(6 * f.length);
+  for (let k = 0; k < f.length; ++k) {
+    const len = scale * f[k];
+    for (let c = 0; c < 3; ++c) {
+      pos[6 * k + c] = p[3 * k + c] - len * n[3 * k + c];   // tail on the ice side
+      pos[6 * k + 3 + c] = p[3 * k + c];                    // head at the hull
+    }
+    const rgb = limited && limited[k] ? [1, 0.25, 0.2] : [1, 0.85, 0.2];
+    col.set(rgb, 6 * k);
+    col.set(rgb, 6 * k + 3);
+  }
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+  geo.setAttribute("color", new THREE.BufferAttribute(col, 3));
+  contactArrows = new THREE.LineSegments(geo, new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false }));
+  contactArrows.renderOrder = 1;   // over the hull: the contacts are on its surface
+  scene.add(contactArrows);
+  state.contactsDrawn = f.length;
+}
+
+// A "nice" tick spacing (1, 2 or 5 times a power of ten) for about `count` ticks over `span`.
+function tickStep(span, count) {
+  const raw = span / Math.max(1, count), p = Math.pow(10, Math.floor(Math.log10(raw)));
+  return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw);
 }
 
 // ---- load plot: contact force x and y over time, cursor at the snapshot time ----
@@ -208,11 +256,32 @@ function drawPlot() {
   let lo = Infinity, hi = -Infinity;
   for (let k = 0; k < f.length; k += 3) { lo = Math.min(lo, f[k], f[k + 1]); hi = Math.max(hi, f[k], f[k + 1]); }
   if (!(hi > lo)) { lo -= 1; hi += 1; }
-  const X = (x) => 50 + (w - 60) * (x - t[0]) / (t[t.length - 1] - t[0]);
-  const Y = (y) => h - 15 - (h - 25) * (y - lo) / (hi - lo);
+  const left = 56, bottom = 28, top = 16;
+  const X = (x) => left + (w - left - 10) * (x - t[0]) / (t[t.length - 1] - t[0]);
+  const Y = (y) => h - bottom - (h - bottom - top) * (y - lo) / (hi - lo);
+  ctx.font = "11px sans-serif";
   ctx.fillStyle = "#9ab";
-  ctx.fillText(`contact force [N]  ${hi.toPrecision(3)}`, 52, 10);
-  ctx.fillText(lo.toPrecision(3), 2, h - 15);
+  ctx.strokeStyle = "#345";
+  // Axes with ticks: time [s] below, force [N] on the left.
+  const dtick = tickStep(t[t.length - 1] - t[0], Math.max(2, Math.floor((w - left) / 80)));
+  ctx.textAlign = "center";
+  for (let x = Math.ceil(t[0] / dtick) * dtick; x <= t[t.length - 1] + 1e-9; x += dtick) {
+    ctx.beginPath(); ctx.moveTo(X(x), top); ctx.lineTo(X(x), h - bottom); ctx.stroke();
+    ctx.fillText(Number(x.toPrecision(6)).toString(), X(x), h - bottom + 12);
+  }
+  ctx.fillText("time [s]", left + (w - left) / 2, h - 3);
+  ctx.textAlign = "right";
+  const ftick = tickStep(hi - lo, 4);
+  for (let y = Math.ceil(lo / ftick) * ftick; y <= hi + 1e-9 * Math.abs(hi); y += ftick) {
+    ctx.beginPath(); ctx.moveTo(left, Y(y)); ctx.lineTo(w - 10, Y(y)); ctx.stroke();
+    ctx.fillText(Number(y.toPrecision(4)).toString(), left - 4, Y(y) + 4);
+  }
+  ctx.textAlign = "left";
+  ctx.fillText("contact force on the vessel [N], world frame:", left, 11);
+  ctx.fillStyle = "#f0c040";
+  ctx.fillText("x", left + 250, 11);
+  ctx.fillStyle = "#60c0f0";
+  ctx.fillText("y", left + 264, 11);
   for (const [comp, color] of [[0, "#f0c040"], [1, "#60c0f0"]]) {
     ctx.strokeStyle = color;
     ctx.beginPath();
@@ -285,6 +354,8 @@ async function main() {
     if (e.key === " ") setPlaying(!state.playing);
     if (e.key === "ArrowRight") showSnapshot(state.snapshotIndex + 1);
     if (e.key === "ArrowLeft") showSnapshot(state.snapshotIndex - 1);
+    if (e.key === "Home") { setPlaying(false); showSnapshot(0); }
+    if (e.key === "End") { setPlaying(false); showSnapshot(snapshots.length - 1); }
   });
   resize();
   if (snapshots.length) showSnapshot(0);

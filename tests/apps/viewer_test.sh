@@ -12,5 +12,8 @@ cd "$src/apps/viewer"
 if [ ! -d node_modules/three ] || [ ! -d node_modules/h5wasm ] || [ ! -d node_modules/playwright-core ]; then
   npm ci --no-audit --no-fund --loglevel=error
 fi
-"$bin" run default --steps 120 --out "$work/run" --quiet >/dev/null
-node test/viewer_test.mjs "$bin" "$work/run/result.h5" "$work/viewer.png"
+"$bin" run default --steps 300 --out "$work/run" --quiet >/dev/null   # in the ice from t = 2 s: contacts
+# The vessel contacts of the last snapshot, which the page must draw as arrows (docs/output.md).
+contacts=$(/usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); s=sorted(f['/snapshots'], key=int)[-1]; \
+print(f['/snapshots/'+s+'/vessel_contacts'].attrs['contacts'])" "$work/run/result.h5")
+node test/viewer_test.mjs "$bin" "$work/run/result.h5" "$work/viewer.png" "$contacts"

@@ -2,13 +2,16 @@
 // and checks that the result loads, floes are drawn (pixels of the floe colour in the WebGL canvas) and that
 // playback advances; saves a screenshot.
 //
-//   node test/viewer_test.mjs ICETANK_BINARY RESULT.h5 [SCREENSHOT.png]
+//   node test/viewer_test.mjs ICETANK_BINARY RESULT.h5 [SCREENSHOT.png [CONTACTS]]
+//
+// With CONTACTS (the vessel contacts of the last snapshot, from the file): the End key shows the last
+// snapshot, whose contacts must all be drawn as arrows.
 //
 // Needs Debian's `chromium` (/usr/bin/chromium) and `npm ci` in apps/viewer (playwright-core).
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 
-const [bin, result, shot = "viewer.png"] = process.argv.slice(2);
+const [bin, result, shot = "viewer.png", contacts] = process.argv.slice(2);
 if (!bin || !result) {
   console.error("usage: node test/viewer_test.mjs ICETANK_BINARY RESULT.h5 [SCREENSHOT.png]");
   process.exit(2);
@@ -68,6 +71,13 @@ try {
   const s1 = await advanced.jsonValue();
   check(s1.snapshotIndex > s0.snapshotIndex && s1.time_s > s0.time_s,
         `playback advances (snapshot ${s0.snapshotIndex} -> ${s1.snapshotIndex}, t ${s0.time_s} -> ${s1.time_s} s)`);
+  if (contacts !== undefined) {
+    await page.keyboard.press("End");
+    const s2 = await page.evaluate(() => ({ ...window.icetankViewer }));
+    check(s2.snapshotIndex === s2.snapshotCount - 1 && s2.contactsDrawn === Number(contacts) && s2.contactsDrawn > 0,
+          `the last snapshot's ${contacts} vessel contacts are drawn as arrows (${s2.contactsDrawn})`);
+    await page.waitForTimeout(300);
+  }
   await page.screenshot({ path: shot });
   console.log("screenshot " + shot);
   check(errors.length === 0, `no page errors (${errors.join("; ")})`);
