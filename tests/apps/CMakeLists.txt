@@ -44,11 +44,11 @@ set_tests_properties(plot_results.window_and_tare PROPERTIES TIMEOUT 60)
 
 # icetank render --movie through ffmpeg, decoded by ffprobe (issue 17); skipped when ffmpeg is not installed.
 add_test(NAME render.movie_ffprobe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_movie_test.sh $<TARGET_FILE:icetank>
-         $<TARGET_FILE:hdf5_bench> ${CMAKE_CURRENT_BINARY_DIR}/render_movie_work)
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render_movie_work)
 set_tests_properties(render.movie_ffprobe PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 # cmake --install puts the viewer page beside the binary, where the installed `icetank view` finds it (issue 17).
 add_test(NAME view.installed_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_viewer_test.sh ${PROJECT_BINARY_DIR}
-         $<TARGET_FILE:hdf5_bench> ${CMAKE_CURRENT_BINARY_DIR}/install_viewer_work)
+         ${CMAKE_CURRENT_BINARY_DIR}/install_viewer_work)
 set_tests_properties(view.installed_page PROPERTIES TIMEOUT 300)
 # The XDMF file in ParaView's own reader (issue 17): floes, vessel, tank at two times; skipped without pvpython.
 add_test(NAME xdmf.paraview_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_paraview_test.sh $<TARGET_FILE:icetank>

@@ -3,11 +3,10 @@
 # (issue 17, item 8), with no source tree to fall back on: the installed binary is run with the source
 # tree's viewer out of reach (ICETANK_VIEWER_DIR unset) and must name PREFIX/share/icetank/viewer, either
 # serving from it or, when three.js and h5wasm were not fetched (no `npm ci`), asking for them there.
-# usage: install_viewer_test.sh BUILD_DIR HDF5_BENCH_BINARY WORK_DIR
+# usage: install_viewer_test.sh BUILD_DIR WORK_DIR
 set -u
 BUILD=$1
-BENCH=$2
-WORK=$3
+WORK=$2
 rm -rf "$WORK"
 mkdir -p "$WORK"
 failures=0
@@ -17,7 +16,7 @@ pass() { echo "ok: $*"; }
 cmake --install "$BUILD" --prefix "$WORK/prefix" > "$WORK/install.log" 2>&1 || { cat "$WORK/install.log"; exit 1; }
 page="$WORK/prefix/share/icetank/viewer"
 [ -f "$page/index.html" ] && [ -f "$page/viewer.js" ] && pass "installed $page" || fail "no page in $page"
-"$BENCH" --steps 20 --floes 10 --snapshots 2 --out "$WORK/sample" --keep 1 > /dev/null 2>&1
+"$WORK/prefix/bin/icetank" run default --steps 5 --out "$WORK/sample" --quiet > /dev/null 2>&1
 unset ICETANK_VIEWER_DIR
 "$WORK/prefix/bin/icetank" view "$WORK/sample/result.h5" --port 0 --max-seconds 1 > "$WORK/view.log" 2>&1
 rc=$?

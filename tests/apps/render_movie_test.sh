@@ -3,10 +3,10 @@
 # dimensions (the frame width asked for is odd) and one frame per snapshot; without ffmpeg on PATH the
 # command says which package to install. Skipped (exit 77) when ffmpeg or ffprobe is absent: Debian's
 # ffmpeg is about 51 MB of packages, left out of tools/install-deps.sh for the CI budget.
-# usage: render_movie_test.sh ICETANK_BINARY HDF5_BENCH_BINARY WORK_DIR
+# usage: render_movie_test.sh ICETANK_BINARY SOURCE_DIR WORK_DIR
 set -u
 ICETANK=$1
-BENCH=$2
+SRC=$2
 WORK=$3
 rm -rf "$WORK"
 mkdir -p "$WORK"
@@ -14,8 +14,11 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { echo "ok: $*"; }
 
-"$BENCH" --steps 100 --floes 50 --snapshots 12 --out "$WORK/sample" --keep 1 > "$WORK/bench.log" 2>&1 ||
-  { echo "FAIL: hdf5_bench:"; cat "$WORK/bench.log"; exit 1; }
+# The default scenario with a snapshot every 10 steps, 110 steps: 12 snapshots (t = 0 .. 1.1 s).
+sed 's|<snapshot_interval_steps>50</snapshot_interval_steps>|<snapshot_interval_steps>10</snapshot_interval_steps>|' \
+  "$SRC/scenarios/xml/default.xml" > "$WORK/scenario.xml"
+"$ICETANK" run "$WORK/scenario.xml" --steps 110 --out "$WORK/sample" --quiet > "$WORK/run.log" 2>&1 ||
+  { echo "FAIL: icetank run:"; cat "$WORK/run.log"; exit 1; }
 result="$WORK/sample/result.h5"
 snapshots=$(/usr/bin/python3 -c "import h5py,sys; print(len(h5py.File(sys.argv[1])['/snapshots']))" "$result")
 

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "icetank_build_info.hpp"
+#include "io/csv_writer.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/result_reader.hpp"
 #include "io/result_writer.hpp"
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -214,6 +216,30 @@ TEST_CASE("every dataset of a result file, snapshots and vessel included, carrie
   const auto hull = h.read<double>("/timeseries/hull_force_N"), joint = h.read<double>("/timeseries/joint_force_N");
   CHECK(hull == joint);
   CHECK(hull.at(3) == written[1].joint_force_N.x());
+}
+
+TEST_CASE("every CSV channel is the HDF5 dataset of the same name with its unit suffix", "[io][hdf5][csv]") {
+  const std::string dir = tempDir("channel_names");
+  const std::vector<StepRecord> written = {record(1), record(2)};
+  {
+    ResultWriter w(scenario(), dir, 1);
+    for (const StepRecord& r : written) w.writeStep(r);
+  }
+  const Hdf5File h(dir + "/result.h5", Hdf5File::Mode::ReadOnly);
+  const std::map<std::string, std::string> suffix = {{"N", "N"}, {"N m", "Nm"}, {"m", "m"}, {"rad", "rad"},
+                                                     {"m/s", "mps"}, {"rad/s", "radps"}};
+  // The two Sec. 6.1 names the CSV keeps (docs/output.md).
+  const std::map<std::string, std::string> paper = {{"attitude", "rpy"}, {"attitude_rate", "rpy_rates"}};
+  for (const CsvVectorColumn& c : kCsvColumns) {
+    const std::string stem = paper.count(c.stem) ? paper.at(c.stem) : std::string(c.stem);
+    const std::string path = "/timeseries/" + stem + "_" + suffix.at(c.unit);
+    INFO(c.stem << " -> " << path);
+    REQUIRE(h.isDataset(path));
+    CHECK(h.stringAttribute(path, "units") == c.unit);
+    const auto v = h.read<double>(path);
+    for (std::size_t r = 0; r < written.size(); ++r)
+      for (int k = 0; k < 3; ++k) CHECK(v.at(3 * r + k) == (written[r].*(c.member))[k]);   // the same member
+  }
 }
 
 TEST_CASE("the scenario text and build information are stored as root attributes", "[io][hdf5]") {
