@@ -110,7 +110,7 @@ Hdf5File::Hdf5File(const std::string& path, Mode mode) : impl_(std::make_unique<
     // (h5py, `icetank view`) can open it while the run goes on (docs/output.md "Reading a running result").
     if (mode != Mode::ReadOnly && H5Pset_file_locking(fapl.getId(), false, true) < 0)
       throw Hdf5Error(path_, "/", "HDF5 refused to disable file locking");
-    const unsigned flags = mode == Mode::Create ? H5F_ACC_TRUNC : mode == Mode::Append ? H5F_ACC_RDWR : H5F_ACC_RDONLY;
+    const unsigned flags = mode == Mode::Create ? H5F_ACC_TRUNC : mode == Mode::ReadWrite ? H5F_ACC_RDWR : H5F_ACC_RDONLY;
     impl_->file = H5::H5File(path_, flags, H5::FileCreatPropList::DEFAULT, fapl);
     impl_->open = true;
     // A file being written holds what this process wrote; only a file opened for reading is distrusted.
@@ -351,6 +351,43 @@ void Hdf5File::remove(const std::string& object_path) {
   guard(path_, object_path, [&] {
     impl_->appendables.erase(object_path);
     impl_->file.unlink(object_path);
+bool Hdf5File::isDataset(const std::string& object_path) const {
+  return exists(object_path) && object_path != "/" &&
+         guard(path_, object_path, [&] { return impl_->file.childObjType(object_path) == H5O_TYPE_DATASET; });
+}
+
+std::vector<std::string> Hdf5File::attributeNames(const std::string& object_path) const {
+  return guard(path_, object_path, [&] {
+    return withObject(impl_->file, object_path, [&](H5::H5Object& o) {
+      std::vector<std::string> names;
+      const int n = o.getNumAttrs();
+      for (int i = 0; i < n; ++i) names.push_back(o.openAttribute(static_cast<unsigned>(i)).getName());
+      return names;
+    });
+  });
+}
+
+bool Hdf5File::isDoubleAttribute(const std::string& object_path, const std::string& name) const {
+  return guard(path_, object_path + "@" + name, [&] {
+    return withObject(impl_->file, object_path, [&](H5::H5Object& o) {
+      const H5::Attribute a = o.openAttribute(name);
+      return a.getTypeClass() == H5T_FLOAT && a.getSpace().getSimpleExtentNpoints() == 1;
+    });
+  });
+}
+
+bool Hdf5File::isFloatDataset(const std::string& path) const {
+  return guard(path_, path, [&] { return impl_->file.openDataSet(path).getTypeClass() == H5T_FLOAT; });
+}
+
+void Hdf5File::overwriteDataset(const std::string& path, const std::vector<double>& values) {
+  guard(path_, path, [&] {
+    H5::DataSet d = impl_->file.openDataSet(path);
+    const auto n = static_cast<std::uint64_t>(d.getSpace().getSimpleExtentNpoints());
+    if (n != values.size())
+      throw Hdf5Error(path_, path, "holds " + std::to_string(n) + " values, not the " + std::to_string(values.size()) +
+                                       " given to overwrite it with");
+    if (n > 0) d.write(values.data(), H5::PredType::NATIVE_DOUBLE);
   });
 }
 

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <utility>
 #include <filesystem>
 #include <system_error>
 
@@ -33,6 +34,7 @@ constexpr SeriesVector kSeriesVectors[] = {
     {"contact_torque_Nm", "N m", &StepRecord::contact_torque_Nm},
     {"joint_force_N", "N", &StepRecord::joint_force_N},
     {"joint_torque_Nm", "N m", &StepRecord::joint_torque_Nm},
+    {"hull_force_N", "N", &StepRecord::joint_force_N},   // the CSV's hull_force_*: the joint force (docs/output.md)
     {"hull_torque_Nm", "N m", &StepRecord::hull_torque_Nm},
     {"thrust_force_N", "N", &StepRecord::thrust_force_N},
     {"thrust_torque_Nm", "N m", &StepRecord::thrust_torque_Nm},
@@ -245,7 +247,7 @@ void ResultWriter::openFiles(const std::string& out_dir, std::int64_t csv_resume
   if (resuming_ && !fs::is_regular_file(hdf5_path_))
     throw InputError(hdf5_path_, "hdf5_file", "the result file of the checkpointed run is missing; it is continued, "
                                               "not written anew");
-  h5_ = std::make_unique<Hdf5File>(hdf5_path_, resuming_ ? Hdf5File::Mode::Append : Hdf5File::Mode::Create);
+  h5_ = std::make_unique<Hdf5File>(hdf5_path_, resuming_ ? Hdf5File::Mode::ReadWrite : Hdf5File::Mode::Create);
   xdmf_ = std::make_unique<XdmfWriter>(xdmf_path_, fs::path(hdf5_path_).filename().string());
 }
 
@@ -270,6 +272,8 @@ void ResultWriter::writeRootAttributes(int threads) {
   h.setAttribute("/tank", "width_m", scenario_.scene.tank.width_m);
   h.setAttribute("/tank", "depth_m", scenario_.scene.tank.depth_m);
   h.setAttribute("/tank", "walls", std::int64_t{scenario_.scene.tank.walls ? 1 : 0});
+  writeRigAndScale();
+  writeTankGeometry();
   h.createGroup("/snapshots");
 }
 
@@ -279,6 +283,48 @@ ResultWriter::~ResultWriter() {
   } catch (...) {
     // Never throw from a destructor (it may run during unwinding); the flushed data is on disk.
   }
+}
+
+// The towing rig (when towing) and the Froude scale of the run (issue 17, items 3 and 5; docs/output.md).
+void ResultWriter::writeRigAndScale() {
+  Hdf5File& h = *h5_;
+  const SceneSettings& scene = scenario_.scene;
+  if (scene.type.kind == SimulationType::Kind::Towing) {
+    const TowingSpec& t = scene.type.towing;
+    h.createGroup("/towing");
+    h.setAttribute("/towing", "speed_mps", t.speed_mps);
+    h.setAttribute("/towing", "distance_m", t.distance_m);
+    h.setAttribute("/towing", "stop_time_s", t.stop_time_s);
+    // The carriage starts at full speed, so the steady tow ends when braking starts (tools/plot_results.py).
+    h.setAttribute("/towing", "braking_start_time_s", t.brakingStart_m() / t.speed_mps);
+  }
+  h.createGroup("/scale");
+  h.setAttribute("/scale", "state", std::string("model"));
+  h.setAttribute("/scale", "lambda", froudeLambda(scene));
+  h.setAttribute("/scale", "model_water_density_kgpm3", scene.fluid.density_kgpm3);
+  h.setAttribute("/scale", "full_water_density_kgpm3", scene.full_scale.water_density_kgpm3);
+}
+
+// The tank for the XDMF file: its four walls (part 0, when the tank has walls) from the floor z = -depth up
+// to the water line, and the water plane z = 0 (part 1), as quads over the eight corners.
+void ResultWriter::writeTankGeometry() {
+  Hdf5File& h = *h5_;
+  const TankSpec& t = scenario_.scene.tank;
+  const double L = t.length_m, W = t.width_m, D = t.depth_m;
+  const std::vector<double> corners = {0, -W / 2, -D, L, -W / 2, -D, L, W / 2, -D, 0, W / 2, -D,
+                                       0, -W / 2, 0,  L, -W / 2, 0,  L, W / 2, 0,  0, W / 2, 0};
+  std::vector<std::int64_t> quads = {4, 5, 6, 7}, part = {1};
+  if (t.walls) {
+    quads.insert(quads.end(), {0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 3, 0, 4, 7});
+    part.insert(part.end(), {0, 0, 0, 0});
+  }
+  h.writeDataset("/tank/xdmf_vertices_m", corners, 3);
+  h.writeDataset("/tank/xdmf_quads", quads, 4);
+  h.writeDataset("/tank/xdmf_part", part, 1);
+  h.setAttribute("/tank/xdmf_vertices_m", "units", std::string("m"));
+  h.setAttribute("/tank/xdmf_quads", "units", std::string("1"));
+  h.setAttribute("/tank/xdmf_part", "units", std::string("0 wall, 1 water plane"));
+  xdmf_->setTank({8, part.size()});
 }
 
 void ResultWriter::createTimeSeries() {
@@ -401,17 +447,22 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
   h.setAttribute(g, "time_s", s.time_s);
   h.setAttribute(g, "step", std::int64_t{s.step});
   h.setAttribute(g, "floes", static_cast<std::int64_t>(n));
-  h.writeDataset(g + "/id", s.id, 1, z);
-  h.writeDataset(g + "/parent_id", s.parent_id, 1, z);
-  h.writeDataset(g + "/generation", s.generation, 1, z);
-  h.writeDataset(g + "/position_m", s.position_m, 3, z);
-  h.writeDataset(g + "/orientation", s.orientation, 4, z);
-  h.writeDataset(g + "/velocity_mps", s.velocity_mps, 3, z);
-  h.writeDataset(g + "/angular_velocity_radps", s.angular_velocity_radps, 3, z);
-  h.writeDataset(g + "/thickness_m", s.thickness_m, 1, z);
-  h.writeDataset(g + "/speed_mps", s.speed_mps, 1, z);
-  h.writeDataset(g + "/vertices_m", s.vertices_m, 2, z);
-  h.writeDataset(g + "/vertex_offset", s.vertex_offset, 1, z);
+  // Every dataset carries its units (issue 17): "1" for ids, counts, offsets and the unit quaternion.
+  auto put = [&](const char* name, const auto& data, std::uint64_t cols, const char* units) {
+    h.writeDataset(g + "/" + name, data, cols, z);
+    h.setAttribute(g + "/" + name, "units", std::string(units));
+  };
+  put("id", s.id, 1, "1");
+  put("parent_id", s.parent_id, 1, "1");
+  put("generation", s.generation, 1, "1");
+  put("position_m", s.position_m, 3, "m");
+  put("orientation", s.orientation, 4, "1");
+  put("velocity_mps", s.velocity_mps, 3, "m/s");
+  put("angular_velocity_radps", s.angular_velocity_radps, 3, "rad/s");
+  put("thickness_m", s.thickness_m, 1, "m");
+  put("speed_mps", s.speed_mps, 1, "m/s");
+  put("vertices_m", s.vertices_m, 2, "m");
+  put("vertex_offset", s.vertex_offset, 1, "1");
   // XDMF Mixed connectivity: per polygon its type id 3, vertex count, then the vertex indices.
   const std::uint64_t n_vertices = s.vertex_offset.empty() ? 0 : s.vertex_offset.back();
   std::vector<std::int64_t> topo(2 * n + n_vertices);
@@ -422,7 +473,7 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
     topo[w++] = static_cast<std::int64_t>(s.vertex_offset[u + 1] - s.vertex_offset[u]);
     for (std::uint64_t k = s.vertex_offset[u]; k < s.vertex_offset[u + 1]; ++k) topo[w++] = static_cast<std::int64_t>(k);
   });
-  h.writeDataset(g + "/xdmf_topology", topo, 1, z);
+  put("xdmf_topology", topo, 1, "1");
   if (s.has_vessel) {
     const double p[3] = {s.vessel_position_m.x(), s.vessel_position_m.y(), s.vessel_position_m.z()};
     const double q[4] = {s.vessel_orientation.x(), s.vessel_orientation.y(), s.vessel_orientation.z(),
@@ -431,14 +482,46 @@ void ResultWriter::writeSnapshot(const FloeSnapshot& s) {
     h.writeDataset(g + "/vessel_position_m", p, 3, 1, 0);
     h.writeDataset(g + "/vessel_orientation", q, 4, 1, 0);
     h.writeDataset(g + "/vessel_velocity_mps", v, 3, 1, 0);
+    h.setAttribute(g + "/vessel_position_m", "units", std::string("m"));
+    h.setAttribute(g + "/vessel_orientation", "units", std::string("1"));
+    h.setAttribute(g + "/vessel_velocity_mps", "units", std::string("m/s"));
+    // The fluid mesh at this pose, world frame, for the XDMF vessel grid.
+    if (!vessel_fluid_body_m_.empty()) {
+      std::vector<double> world(vessel_fluid_body_m_.size());
+      for (std::size_t k = 0; k + 2 < world.size(); k += 3) {
+        const Eigen::Vector3d b(vessel_fluid_body_m_[k], vessel_fluid_body_m_[k + 1], vessel_fluid_body_m_[k + 2]);
+        const Eigen::Vector3d w = s.vessel_position_m + s.vessel_orientation * b;
+        world[k] = w.x(), world[k + 1] = w.y(), world[k + 2] = w.z();
+      }
+      put("vessel_fluid_vertices_m", world, 3, "m");
+    }
+  }
+  if (pending_contacts_step_ == s.step) {
+    const VesselContactRecord& c = pending_contacts_;
+    const std::string cg = g + "/vessel_contacts";
+    h.createGroup(cg);
+    h.setAttribute(cg, "contacts", static_cast<std::int64_t>(c.size()));
+    put("vessel_contacts/point_m", c.point_m, 3, "m");
+    put("vessel_contacts/normal", c.normal, 3, "1");
+    put("vessel_contacts/normal_force_N", c.normal_force_N, 1, "N");
+    put("vessel_contacts/friction_force_N", c.friction_force_N, 3, "N");
+    put("vessel_contacts/depth_m", c.depth_m, 1, "m");
+    put("vessel_contacts/crushing_limited", c.crushing_limited, 1, "1");
+    put("vessel_contacts/partner", c.partner, 1, "0 floe, 1 level ice, 2 wall, 3 other");
+    put("vessel_contacts/floe_id", c.floe_id, 1, "1");
+    pending_contacts_ = {};
+    pending_contacts_step_ = -1;
   }
   if (s.level_ice_offset.size() > 1) {
-    h.writeDataset(g + "/level_ice_vertices_m", s.level_ice_vertices_m, 2, z);
-    h.writeDataset(g + "/level_ice_offset", s.level_ice_offset, 1, z);
+    put("level_ice_vertices_m", s.level_ice_vertices_m, 2, "m");
+    put("level_ice_offset", s.level_ice_offset, 1, "1");
   }
   appendPending();   // the time series up to this step, so the snapshot never runs ahead of them
   h.flush();
-  if (xdmf_) xdmf_->add({g, s.time_s, n, n_vertices, topo.size()});
+  const bool vessel_grid = s.has_vessel && !vessel_fluid_body_m_.empty();
+  if (xdmf_)
+    xdmf_->add({g, s.time_s, n, n_vertices, topo.size(), vessel_grid ? vessel_fluid_body_m_.size() / 3 : 0,
+                vessel_grid ? vessel_fluid_triangles_ : 0});
 }
 
 void ResultWriter::writeVesselGeometry(const VesselGeometry& v) {
@@ -449,15 +532,28 @@ void ResultWriter::writeVesselGeometry(const VesselGeometry& v) {
   h.createGroup("/vessel");
   h.setAttribute("/vessel", "name", v.name);
   h.setAttribute("/vessel", "frame", std::string("body frame: origin at the centre of mass, principal axes"));
-  h.writeDataset("/vessel/piece_vertices_m", v.piece_vertices_m, 3);
-  h.writeDataset("/vessel/piece_vertex_offset", v.piece_vertex_offset);
-  h.writeDataset("/vessel/face_vertices", v.face_vertices);
-  h.writeDataset("/vessel/face_offset", v.face_offset);
-  h.writeDataset("/vessel/piece_face_offset", v.piece_face_offset);
-  h.writeDataset("/vessel/footprint_m", v.footprint_m, 2);
-  h.writeDataset("/vessel/footprint_offset", v.footprint_offset);
-  h.writeDataset("/vessel/fluid_vertices_m", v.fluid_vertices_m, 3);
-  h.writeDataset("/vessel/fluid_triangles", v.fluid_triangles, 3);
+  auto put = [&](const char* name, const auto& data, std::uint64_t cols, const char* units) {
+    h.writeDataset(std::string("/vessel/") + name, data, cols);
+    h.setAttribute(std::string("/vessel/") + name, "units", std::string(units));
+  };
+  put("piece_vertices_m", v.piece_vertices_m, 3, "m");
+  put("piece_vertex_offset", v.piece_vertex_offset, 1, "1");
+  put("face_vertices", v.face_vertices, 1, "1");
+  put("face_offset", v.face_offset, 1, "1");
+  put("piece_face_offset", v.piece_face_offset, 1, "1");
+  put("footprint_m", v.footprint_m, 2, "m");
+  put("footprint_offset", v.footprint_offset, 1, "1");
+  put("fluid_vertices_m", v.fluid_vertices_m, 3, "m");
+  put("fluid_triangles", v.fluid_triangles, 3, "1");
+  if (!v.fluid_triangles.empty()) {
+    vessel_fluid_body_m_ = v.fluid_vertices_m;
+    vessel_fluid_triangles_ = v.fluid_triangles.size() / 3;
+  }
+}
+
+void ResultWriter::setVesselContacts(std::int64_t step, VesselContactRecord contacts) {
+  pending_contacts_ = std::move(contacts);
+  pending_contacts_step_ = step;
 }
 
 void ResultWriter::writeFractureEvents(const std::vector<FractureEvent>& events) {

@@ -15,6 +15,8 @@
 #include "scenarios/reference_speed.hpp"
 #include "scenarios/simulation_checkpoint.hpp"
 #include "scenarios/simulation_stages.hpp"
+#include "scenarios/vessel_contact_output.hpp"
+#include "scenarios/vessel_control/carriage.hpp"
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
 #include "solver/contact_solver.hpp"
@@ -183,9 +185,11 @@ void Simulation::step() {
   // 1. External loads and velocity integration (Sec. 5.3, 5.6).
   applyExternalLoads(dt);
   if (w.carriage >= 0) {
-    // Towing stops after the given distance (Sec. 4.2).
+    // Towing ends after the given distance (Sec. 4.2), braking over <stop_time_s> (vessel_control/carriage.hpp).
     RigidBody& c = w.bodies[static_cast<std::size_t>(w.carriage)];
-    if (s.towed_distance_m >= scenario_.scene.type.towing.distance_m) c.velocity_mps.setZero();
+    const double speed = c.velocity_mps.norm();
+    if (speed > 0)
+      c.velocity_mps *= carriageSpeedNext_mps(scenario_.scene.type.towing, s.towed_distance_m, speed, dt) / speed;
     s.towed_distance_m += c.velocity_mps.norm() * dt;
   }
   integrateVelocities(w, dt);
@@ -237,6 +241,9 @@ void Simulation::step() {
   record_.solver_converged = stats.converged;
   if (!stats.converged) ++solver_capped_steps_;
   recordVesselChannels();
+  // A snapshot step's vessel contacts, before fracture renumbers the floes (issue 17).
+  if (s.writer && s.writer->snapshotDue(w.step))
+    s.writer->setVesselContacts(w.step, collectVesselContacts(w, s.contacts, dt));
 
   // 6. Fracture as one deferred batch (Sec. 5.5).
   record_.fractures = 0;
@@ -258,12 +265,16 @@ void Simulation::step() {
 
   // 7. Output.
   if (s.writer) {
-    record_.stage_time_s = stage;   // this step's output time is recorded with the next step
+    // A step's output time is known only after its row is written: each row carries the previous step's
+    // (row 1 holds 0), so /timings/output_s sums to the run's output time less the last step's.
+    record_.stage_time_s = stage;
+    record_.stage_time_s[kOutput] = s.last_output_s;
     s.writer->writeStep(record_);
     if (s.writer->snapshotDue(w.step)) s.writer->writeSnapshot(w);
   }
   auto t8 = Clock::now();
   stage[kOutput] = seconds(t7, t8);
+  s.last_output_s = stage[kOutput];
   record_.stage_time_s = stage;
   for (int k = 0; k < 8; ++k) stage_total_s_[static_cast<std::size_t>(k)] += stage[static_cast<std::size_t>(k)];
 }

@@ -38,6 +38,7 @@ struct Simulation::Stages {
   double towed_distance_m = 0;
   Eigen::Vector3d current0_mps = Eigen::Vector3d::Zero();
   std::int64_t fractures_total = 0;
+  double last_output_s = 0;   // wall time of the previous step's output stage (see step(), 7.)
 };
 
 }  // namespace icetank

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "icetank_build_info.hpp"
+#include "io/csv_writer.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/result_reader.hpp"
 #include "io/result_writer.hpp"
@@ -17,6 +18,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -164,11 +167,79 @@ TEST_CASE("every time series, counter and timing dataset carries its units attri
       ++n;
     }
   }
-  CHECK(n == 2 + 21 + 10 + 8);   // time, step, 21 vectors (8 of the hull load split); 10 counters; 8 stage timings
+  CHECK(n == 2 + 22 + 10 + 8);   // time, step, 22 vectors (8 of the hull load split); 10 counters; 8 stage timings
   CHECK(r.series("/timeseries/contact_force_N").units == "N");
   CHECK(r.series("/timeseries/velocity_mps").units == "m/s");
   CHECK(r.series("/counters/kinetic_energy_J").units == "J");
   CHECK(r.series("/timings/broad_phase_s").units == "s");
+}
+
+TEST_CASE("every dataset of a result file, snapshots and vessel included, carries units", "[io][hdf5]") {
+  const std::string dir = tempDir("units_everywhere");
+  std::vector<StepRecord> written = {record(1), record(2)};
+  {
+    ResultWriter w(scenario(), dir, 1);
+    for (const StepRecord& r : written) w.writeStep(r);
+    FractureEvent e;
+    e.children_ids = {4, 5};
+    w.writeFractureEvents({e});
+    World world = smallWorld();
+    world.level_ice.emplace_back();
+    world.level_ice.back().outline_m = {{0, 0}, {1, 0}, {1, 1}};
+    w.writeSnapshot(world);
+    w.writeSummary(RunSummary{});
+  }
+  const Hdf5File h(dir + "/result.h5", Hdf5File::Mode::ReadOnly);
+  std::vector<std::string> datasets, missing;
+  std::function<void(const std::string&)> walk = [&](const std::string& g) {
+    for (const std::string& name : h.listGroup(g)) {
+      const std::string p = (g == "/" ? "" : g) + "/" + name;
+      if (!h.isDataset(p)) {
+        walk(p);
+        continue;
+      }
+      datasets.push_back(p);
+      if (!h.hasAttribute(p, "units") || h.stringAttribute(p, "units").empty()) missing.push_back(p);
+    }
+  };
+  walk("/");
+  CAPTURE(missing);
+  CHECK(missing.empty());
+  // The walk saw each kind: series, counters, timings, events, snapshot floes and vessel pose, vessel geometry.
+  for (const char* p : {"/timeseries/hull_force_N", "/counters/floes", "/timings/output_s", "/events/fracture/load_N",
+                        "/snapshots/000100/vertices_m", "/snapshots/000100/vessel_position_m",
+                        "/snapshots/000100/level_ice_vertices_m", "/vessel/fluid_triangles"})
+    CHECK(std::find(datasets.begin(), datasets.end(), p) != datasets.end());
+  CHECK(h.stringAttribute("/snapshots/000100/velocity_mps", "units") == "m/s");
+  CHECK(h.stringAttribute("/vessel/piece_vertices_m", "units") == "m");
+  // The CSV's hull_force_* under the same name: the joint force, bit for bit.
+  const auto hull = h.read<double>("/timeseries/hull_force_N"), joint = h.read<double>("/timeseries/joint_force_N");
+  CHECK(hull == joint);
+  CHECK(hull.at(3) == written[1].joint_force_N.x());
+}
+
+TEST_CASE("every CSV channel is the HDF5 dataset of the same name with its unit suffix", "[io][hdf5][csv]") {
+  const std::string dir = tempDir("channel_names");
+  const std::vector<StepRecord> written = {record(1), record(2)};
+  {
+    ResultWriter w(scenario(), dir, 1);
+    for (const StepRecord& r : written) w.writeStep(r);
+  }
+  const Hdf5File h(dir + "/result.h5", Hdf5File::Mode::ReadOnly);
+  const std::map<std::string, std::string> suffix = {{"N", "N"}, {"N m", "Nm"}, {"m", "m"}, {"rad", "rad"},
+                                                     {"m/s", "mps"}, {"rad/s", "radps"}};
+  // The two Sec. 6.1 names the CSV keeps (docs/output.md).
+  const std::map<std::string, std::string> paper = {{"attitude", "rpy"}, {"attitude_rate", "rpy_rates"}};
+  for (const CsvVectorColumn& c : kCsvColumns) {
+    const std::string stem = paper.count(c.stem) ? paper.at(c.stem) : std::string(c.stem);
+    const std::string path = "/timeseries/" + stem + "_" + suffix.at(c.unit);
+    INFO(c.stem << " -> " << path);
+    REQUIRE(h.isDataset(path));
+    CHECK(h.stringAttribute(path, "units") == c.unit);
+    const auto v = h.read<double>(path);
+    for (std::size_t r = 0; r < written.size(); ++r)
+      for (int k = 0; k < 3; ++k) CHECK(v.at(3 * r + k) == (written[r].*(c.member))[k]);   // the same member
+  }
 }
 
 TEST_CASE("the scenario text and build information are stored as root attributes", "[io][hdf5]") {
