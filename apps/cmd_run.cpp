@@ -102,6 +102,9 @@ int runCommand(const Args& args) {
   opts.restart_path = restart;
   opts.checkpoint_interval_wall_s = every_wall_s;
   opts.checkpoint_interval_sim_s = every_sim_s;
+  // From here on SIGINT/SIGTERM end the run cleanly (a signal during the set-up stops it before its first step).
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   const auto wall0 = std::chrono::steady_clock::now();
   std::unique_ptr<Simulation> sim_owner;
   try {
@@ -124,8 +127,6 @@ int runCommand(const Args& args) {
     std::cout << "restarted from " << restart << " at step " << sim.stepsDone() << " (t = " << sim.world().time_s
               << " s)\n";
 
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
   const auto run0 = std::chrono::steady_clock::now();
   std::fflush(stdout);   // the lines above before any progress line (ProgressLine writes through stdio)
   ProgressLine progress_line(stdout, ::isatty(STDOUT_FILENO) == 1);   // plain lines to a file or a pipe

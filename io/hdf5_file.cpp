@@ -351,6 +351,9 @@ void Hdf5File::remove(const std::string& object_path) {
   guard(path_, object_path, [&] {
     impl_->appendables.erase(object_path);
     impl_->file.unlink(object_path);
+  });
+}
+
 bool Hdf5File::isDataset(const std::string& object_path) const {
   return exists(object_path) && object_path != "/" &&
          guard(path_, object_path, [&] { return impl_->file.childObjType(object_path) == H5O_TYPE_DATASET; });

@@ -13,6 +13,7 @@ usage: checkpoint_kill_test.py ICETANK_BINARY WORK_DIR
 """
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -77,7 +78,8 @@ def same_results(a_dir, b_dir, label):
         check(b["/summary"].attrs["status"] == "completed", label + ": summary says completed")
 
 
-os.makedirs(WORK, exist_ok=True)
+shutil.rmtree(WORK, ignore_errors=True)   # a result left by an earlier run would be read as this run's
+os.makedirs(WORK)
 whole, killed, termed = (os.path.join(WORK, d) for d in ("whole", "killed", "termed"))
 
 # 1. The oracle.
