@@ -28,3 +28,5 @@ icetank_add_test_suite(test_floe_list_validation SOURCES test_floe_list_validati
 icetank_add_test_suite(test_check_matches_run SOURCES test_check_matches_run.cpp LIBS icetank_library)
 # Checkpoint and restart (issue 16): restarted runs end in the uninterrupted run's bits; bad checkpoints refused.
 icetank_add_test_suite(test_checkpoint_restart SOURCES test_checkpoint_restart.cpp LIBS icetank_library)
+# Golden states (issue 19): the built-in scenarios end in recorded state hashes (Release builds).
+icetank_add_test_suite(test_golden_state SOURCES test_golden_state.cpp LIBS icetank_library)

@@ -1,0 +1,53 @@
+// Golden states (issue 19): every built-in scenario but the 10^5-floe field, run for a fixed number of steps,
+// ends with a recorded state hash. The oracle is the bits of the commit that recorded them: a change that
+// moves any floe or body by one ulp fails here, so that it is made on purpose. Determinism makes the hash the
+// same at 1 and 2 threads (the suite runs at both). Compiler, flags and libraries are those of Debian 12's
+// toolchain in a Release build; another build type or compiler gives other bits.
+//
+// When a change is meant to alter the dynamics, update kGolden below from this test's failure message (it
+// prints the new hash) and say in the commit what moved and why.
+#include <catch2/catch.hpp>
+
+#include "icetank_build_info.hpp"
+#include "scenarios/builtin.hpp"
+#include "scenarios/simulation.hpp"
+
+#include <cstdio>
+#include <string>
+
+using namespace icetank;
+
+namespace {
+struct Golden {
+  const char* scenario;
+  std::int64_t steps;
+  std::uint64_t hash;
+  const char* covers;
+};
+// Recorded at the commit "Golden states" (Release, GCC 12, Debian 12), = `icetank run NAME --steps N`.
+constexpr Golden kGolden[] = {
+    {"default", 600, 0xdfeae380a486baa7ull, "towing, managed ice, 6 fractures"},
+    {"dp_fullscale", 300, 0x28005b4ccf16f373ull, "DP controller, drifting turning current"},
+    {"moored_cone", 300, 0xd66367e408cf82f5ull, "mooring spread, cone"},
+    {"level_icebreaker", 500, 0x3c566054b7c876edull, "level ice, bending, 13 fractures"},
+};
+}  // namespace
+
+TEST_CASE("the built-in scenarios end in their recorded golden states", "[scenarios][golden]") {
+  if (std::string(ICETANK_BUILD_TYPE) != "Release") {
+    WARN("golden states are recorded for Release builds; this is " ICETANK_BUILD_TYPE);
+    return;
+  }
+  for (const Golden& g : kGolden) {
+    SimulationOptions o;
+    o.write_output = false;
+    o.steps = g.steps;
+    Simulation sim(loadScenario(g.scenario), o);
+    sim.run();
+    char got[32];
+    std::snprintf(got, sizeof got, "0x%016llx", static_cast<unsigned long long>(sim.stateHash()));
+    INFO(g.scenario << " (" << g.covers << ") after " << g.steps << " steps: state hash " << got
+                    << "; if the change is meant to alter the dynamics, record it in kGolden");
+    CHECK(sim.stateHash() == g.hash);
+  }
+}
