@@ -39,12 +39,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // The field region for about n floes: 95 % of it is ice, a 4-12 m floe of the dense generator covers about
-// 33 m^2 (measured: 1.0e4 requested gives 0.9-1.1e4), length twice the width.
+// 42 m^2 with the vessel's clearance (measured: a 33 m^2 guess gave 1340 floes for 2000), length twice the
+// width.
 struct Region {
   double length_m, width_m;
 };
 Region regionFor(std::int64_t n) {
-  const double area_m2 = static_cast<double>(n) * 33.0 / 0.95;
+  const double area_m2 = static_cast<double>(n) * 42.0 / 0.95;
   const double width = std::sqrt(area_m2 / 2.0);
   return {2.0 * width, width};
 }
