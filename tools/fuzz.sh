@@ -36,9 +36,12 @@ export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp"
 # own buffers stay below 8 x 1032 x 64 KiB = 528 MiB (8-byte values of 1-byte elements, deflated 1032-fold,
 # at -max_len).
 classify() {
-  local target=$1 input=$2 limit=$3 out memory=(-rss_limit_mb=2048)
+  local target=$1 input=$2 limit=$3 out memory=(-rss_limit_mb=2048) unwind=":fast_unwind_on_malloc=0"
   case "$input" in */oom-*) memory=(-rss_limit_mb=4096 -malloc_limit_mb=1024) ;; esac
-  if out=$(ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" "$build/tests/fuzz/$target" -timeout="$limit" \
+  # A timeout's stack is taken in libFuzzer's alarm handler, where only the fast unwinder works (the slow one
+  # prints "<empty stack>", which would name no library); the slow one is for leaks' allocation stacks.
+  case "$input" in */timeout-*) unwind="" ;; esac
+  if out=$(ASAN_OPTIONS="$ASAN_OPTIONS$unwind" "$build/tests/fuzz/$target" -timeout="$limit" \
            "${memory[@]}" "$input" 2>&1); then
     echo clean
   elif grep -q 'LeakSanitizer: detected memory leaks' <<<"$out"; then
