@@ -6,6 +6,7 @@
 
 #include "scenarios/simulation.hpp"
 #include "scenarios/vessel_control/carriage.hpp"
+#include "tests/scenarios/open_water_box.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,16 +39,7 @@ struct Tow {
   std::vector<double> force_N, speed_mps;
 };
 Tow towAndStop(double v0, double distance_m, double stop_time_s, double dt_s, std::int64_t steps) {
-  Scenario sc;
-  sc.simulation.time_step_s = dt_s;
-  sc.scene.tank.length_m = 4000;
-  sc.scene.tank.width_m = 400;
-  sc.scene.tank.depth_m = 40;
-  sc.scene.vessel.present = true;
-  sc.scene.vessel.builtin_hull = "box";
-  sc.scene.vessel.builtin_parameters = {{"length_m", 100}, {"beam_m", 20}, {"draft_m", 8}, {"depth_m", 14}};
-  sc.scene.vessel.initial_position_m = {500, 0, -1};
-  sc.scene.ice.breakable = false;
+  Scenario sc = test::openWaterBox(dt_s);
   sc.scene.type.kind = SimulationType::Kind::Towing;
   sc.scene.type.towing.speed_mps = v0;
   sc.scene.type.towing.distance_m = distance_m;

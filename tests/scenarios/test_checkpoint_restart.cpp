@@ -122,6 +122,20 @@ void checkSameResults(const fs::path& a_dir, const fs::path& b_dir, std::int64_t
 
 int otherThreadCount() { return Runtime::instance()->threads() == 1 ? 2 : 1; }
 
+// The whole run against one stopped after `checkpoint_step` (with `lost_steps` written after it) and restarted
+// at the other thread count: there must be fractures on both sides of the checkpoint, and the same end.
+void checkRestartEqualsWhole(const Scenario& sc, const std::string& name, std::int64_t steps,
+                             std::int64_t checkpoint_step, std::int64_t lost_steps) {
+  const fs::path whole = scratch(name + "_whole"), cut = scratch(name + "_cut");
+  const RunEnd a = runWhole(sc, whole, steps);
+  std::int64_t fractures_before = 0;
+  const RunEnd b = runInterrupted(sc, cut, steps, checkpoint_step, lost_steps, otherThreadCount(), &fractures_before);
+  CHECK(fractures_before > 0);
+  CHECK(a.fractures > fractures_before);
+  CHECK(b.hash == a.hash);
+  checkSameResults(whole, cut, steps);
+}
+
 std::vector<unsigned char> fileBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -147,15 +161,7 @@ TEST_CASE("towing with fracture: checkpoint, stop and restart end in the uninter
           "[scenarios][checkpoint]") {
   // The default towing test with fracture: the first fracture comes at step 210, the next at 265, so the
   // checkpoint at 240 has broken floes (new ids, generations) behind it and fractures ahead of it.
-  const Scenario sc = loadScenario("default");
-  const fs::path whole = scratch("default_whole"), cut = scratch("default_cut");
-  const RunEnd a = runWhole(sc, whole, 320);
-  std::int64_t fractures_before = 0;
-  const RunEnd b = runInterrupted(sc, cut, 320, 240, 37, otherThreadCount(), &fractures_before);
-  CHECK(fractures_before > 0);
-  CHECK(a.fractures > fractures_before);
-  CHECK(b.hash == a.hash);
-  checkSameResults(whole, cut, 320);
+  checkRestartEqualsWhole(loadScenario("default"), "default", 320, 240, 37);
 }
 
 TEST_CASE("DP in breaking ice: the controller and the fractures continue exactly after a restart",
@@ -169,14 +175,7 @@ TEST_CASE("DP in breaking ice: the controller and the fractures continue exactly
                                                    {"scene/fluid/ice_initial_velocity_mps@x", "2"},
                                                    {"output/snapshot_interval_steps", "25"}});
   REQUIRE(sc.scene.type.kind == SimulationType::Kind::Dp);
-  const fs::path whole = scratch("dp_whole"), cut = scratch("dp_cut");
-  const RunEnd a = runWhole(sc, whole, 320);
-  std::int64_t fractures_before = 0;
-  const RunEnd b = runInterrupted(sc, cut, 320, 242, 51, otherThreadCount(), &fractures_before);
-  CHECK(fractures_before > 0);
-  CHECK(a.fractures > fractures_before);
-  CHECK(b.hash == a.hash);
-  checkSameResults(whole, cut, 320);
+  checkRestartEqualsWhole(sc, "dp", 320, 242, 51);
 }
 
 TEST_CASE("a checkpoint restarts only the scenario, build and format it was written for",
