@@ -65,6 +65,13 @@ const std::string& outputDirectoryOption(const std::string& option, const std::s
   return text;
 }
 
+std::pair<std::string, std::string> overrideOption(const std::string& option, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UsageError(option + " expects PATH=VALUE (e.g. scene/ice/thickness_m=0.5), got '" + text + "'");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
 double numberOption(const std::string& option, const std::string& text, double lo, double hi, bool lo_open) {
   std::string expected = "a finite number";
   if (std::isfinite(lo) && std::isfinite(hi))

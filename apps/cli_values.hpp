@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace icetank::cli {
 
@@ -45,5 +46,9 @@ const std::string& outputDirectoryOption(const std::string& option, const std::s
 // A finite number in [lo, hi], or in (lo, hi] when lo_open (for "> 0").
 double numberOption(const std::string& option, const std::string& text, double lo,
                     double hi = std::numeric_limits<double>::infinity(), bool lo_open = false);
+
+// A scenario override `--set PATH=VALUE` (io/scenario_reader.hpp ScenarioOverride): PATH and VALUE, or a
+// UsageError "--set expects PATH=VALUE ...". Whether PATH names an element is the scenario reader's to say.
+std::pair<std::string, std::string> overrideOption(const std::string& option, const std::string& text);
 
 }  // namespace icetank::cli

@@ -83,13 +83,7 @@ int checkCommand(const Args& args) {
   std::vector<ScenarioOverride> overrides;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--set") {
-      const std::string& kv = optionValue(args, i);
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) {
-        std::cerr << "icetank check: --set expects PATH=VALUE, got '" << kv << "'\n";
-        return 2;
-      }
-      overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      overrides.push_back(overrideOption(args[i], optionValue(args, i)));
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UnknownOption(args[i]);
     } else if (input.empty()) {
@@ -105,9 +99,7 @@ int checkCommand(const Args& args) {
     return 2;
   }
   try {
-    const BuiltinScenario* builtin = findBuiltinScenario(input);
-    const Scenario sc = builtin ? readScenarioText(builtin->xml, "builtin:" + input, ".", overrides)
-                                : readScenarioFile(input, overrides);
+    const Scenario sc = loadScenario(input, overrides);
     // The set-up of a run, short of stepping: every check `run` makes before its first step is made here by
     // the same code (buildWorld: meshes, mass, ice field and its validation, floes against the vessel).
     Runtime runtime(sc.simulation.threads);   // the world's buffers are Kokkos views (destroyed first)

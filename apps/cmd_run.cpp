@@ -57,11 +57,13 @@ int runCommand(const Args& args) {
   std::int64_t steps = -1;      // not given: the scenario's <steps> or <duration_s>
   bool quiet = false;
   std::string restart;
+  std::vector<ScenarioOverride> overrides;   // --set PATH=VALUE, as in `icetank check`
   double every_wall_s = -1, every_sim_s = -1;   // -1: the scenario's
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--threads") threads = static_cast<int>(integerOption(a, optionValue(args, i), 0, kMaxThreads));
     else if (a == "--restart") restart = optionValue(args, i);
+    else if (a == "--set") overrides.push_back(overrideOption(a, optionValue(args, i)));
     else if (a == "--checkpoint-every") every_wall_s = numberOption(a, optionValue(args, i), 0, 1e9);
     else if (a == "--checkpoint-every-sim") every_sim_s = numberOption(a, optionValue(args, i), 0, 1e12);
     else if (a == "--out") out_dir = outputDirectoryOption(a, optionValue(args, i));
@@ -72,7 +74,8 @@ int runCommand(const Args& args) {
   }
   if (scenario_arg.empty() && restart.empty()) {
     std::cerr << "usage: icetank run SCENARIO.xml|NAME [--threads N] [--out DIR] [--steps N] [--quiet]\n"
-              << "                   [--checkpoint-every S] [--checkpoint-every-sim S] [--restart CHECKPOINT]\n"
+              << "                   [--set PATH=VALUE ...] [--checkpoint-every S] [--checkpoint-every-sim S]\n"
+              << "                   [--restart CHECKPOINT]\n"
               << "  --threads N  worker threads, 0.." << kMaxThreads << " (0: all hardware threads; default: the scenario's)\n"
               << "  --steps N    steps to run, 1.." << kMaxSteps << " (default: the scenario's)\n"
               << "  --checkpoint-every S      checkpoint every S seconds of wall time (0: never; default: the scenario's)\n"
@@ -83,11 +86,13 @@ int runCommand(const Args& args) {
     std::cerr << "\n";
     return 2;
   }
+  if (scenario_arg.empty() && !overrides.empty())   // the checkpoint fixes the scenario
+    throw UsageError("--set cannot change a restarted run: its scenario is the checkpoint's");
   Scenario scenario;
   std::shared_ptr<const Checkpoint> checkpoint;
   try {
     if (!restart.empty()) checkpoint = std::make_shared<const Checkpoint>(readCheckpointFile(restart));
-    scenario = scenario_arg.empty() ? checkpointScenario(*checkpoint, restart) : loadScenario(scenario_arg);
+    scenario = scenario_arg.empty() ? checkpointScenario(*checkpoint, restart) : loadScenario(scenario_arg, overrides);
     if (scenario_arg.empty()) scenario_arg = scenario.source_path;
   } catch (const InputError& e) {
     std::cerr << "icetank run: " << e.what() << "\n";

@@ -11,13 +11,15 @@ namespace {
 const std::vector<CommandHelp> kHelps = {
     {"run", "run a scenario file or a built-in scenario",
      "usage: icetank run SCENARIO.xml|NAME [--threads N] [--out DIR] [--steps N] [--quiet]\n"
-     "                   [--checkpoint-every S] [--checkpoint-every-sim S]\n"
+     "                   [--set PATH=VALUE ...] [--checkpoint-every S] [--checkpoint-every-sim S]\n"
      "       icetank run --restart CHECKPOINT [--threads N] [--steps N] [--quiet]\n"
      "  runs a scenario file or a built-in one (default, dp_fullscale, moored_cone, level_icebreaker, field_100k)\n"
      "  --threads N  worker threads, 0..4096 (0: all hardware threads; default: the scenario's <threads>)\n"
      "  --out DIR    output folder (default: the scenario's <output><directory>)\n"
      "  --steps N    steps to run, 1..1000000000 (default: the scenario's <steps> or <duration_s>)\n"
      "  --quiet      no progress output\n"
+     "  --set PATH=VALUE  override an element (or PATH@attribute) before reading, as in `check`, e.g.\n"
+     "                    --set output/vessel_contacts_every_step=true\n"
      "  --checkpoint-every S      a checkpoint every S s of wall time (0: never; default: the scenario's\n"
      "                            <checkpoint_interval_wall_s>, 1800)\n"
      "  --checkpoint-every-sim S  a checkpoint every S s of simulated time (0: never)\n"

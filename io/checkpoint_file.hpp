@@ -19,7 +19,7 @@
 
 namespace icetank {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;   // 2: every-step vessel contacts in the writer state
 // Far above the state of 10^6 floes (about 1 GB); a bound against a wrong path such as /dev/zero.
 inline constexpr std::uint64_t kMaxCheckpointBytes = std::uint64_t(64) << 30;
 

@@ -354,6 +354,26 @@ void ResultWriter::createTimeSeries() {
   series("/events/fracture/children_offset", "1", true, 1);
   const std::int64_t zero = 0;
   h.appendRows("/events/fracture/children_offset", &zero, 1);
+  if (!scenario_.output.vessel_contacts_every_step) return;
+  // The vessel's contacts of every step (docs/output.md "Vessel contacts of every step"): flat rows, one per
+  // contact, and per step the offset of its first row (offset has one more row, starting with 0).
+  auto contacts = [&](const std::string& name, auto type_tag, std::uint64_t cols, const char* units) {
+    using T = decltype(type_tag);
+    const std::string path = "/vessel_contacts/" + name;
+    h.createAppendable<T>(path, cols, kSeriesChunkRows, kSeriesDeflate);
+    h.setAttribute(path, "units", std::string(units));
+  };
+  contacts("offset", std::int64_t{}, 1, "1");
+  contacts("step", std::int64_t{}, 1, "1");
+  contacts("point_m", double{}, 3, "m");
+  contacts("normal", double{}, 3, "1");
+  contacts("normal_force_N", double{}, 1, "N");
+  contacts("friction_force_N", double{}, 3, "N");
+  contacts("depth_m", double{}, 1, "m");
+  contacts("crushing_limited", std::uint8_t{}, 1, "1");
+  contacts("partner", std::uint8_t{}, 1, "0 floe, 1 level ice, 2 wall, 3 other");
+  contacts("floe_id", std::uint64_t{}, 1, "1");
+  h.appendRows("/vessel_contacts/offset", &zero, 1);
 }
 
 void ResultWriter::writeStep(const StepRecord& record) {
@@ -361,6 +381,7 @@ void ResultWriter::writeStep(const StepRecord& record) {
   ++steps_written_;
   if (!h5_) return;
   pending_steps_.push_back(record);
+  if (vesselContactsEveryStep()) pending_step_contact_offsets_.push_back(static_cast<std::int64_t>(step_contacts_total_));
   if (static_cast<int>(pending_steps_.size()) >= kFlushEverySteps ||
       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= kFlushEveryWallSeconds)
     flush();
@@ -403,6 +424,7 @@ void ResultWriter::appendPending() {
       putD(std::string("/timings/") + kStageNames[s] + "_s", [&](const StepRecord& r) { return r.stage_time_s[s]; });
     pending_steps_.clear();
   }
+  appendStepContacts();
   const std::size_t m = pending_events_.size();
   if (m > 0) {
     std::vector<double> t(m), load(m);
@@ -556,6 +578,43 @@ void ResultWriter::setVesselContacts(std::int64_t step, VesselContactRecord cont
   pending_contacts_step_ = step;
 }
 
+void ResultWriter::addStepVesselContacts(std::int64_t step, const VesselContactRecord& c) {
+  if (!vesselContactsEveryStep() || closed_) return;
+  VesselContactRecord& p = pending_step_contacts_;
+  p.point_m.insert(p.point_m.end(), c.point_m.begin(), c.point_m.end());
+  p.normal.insert(p.normal.end(), c.normal.begin(), c.normal.end());
+  p.normal_force_N.insert(p.normal_force_N.end(), c.normal_force_N.begin(), c.normal_force_N.end());
+  p.friction_force_N.insert(p.friction_force_N.end(), c.friction_force_N.begin(), c.friction_force_N.end());
+  p.depth_m.insert(p.depth_m.end(), c.depth_m.begin(), c.depth_m.end());
+  p.crushing_limited.insert(p.crushing_limited.end(), c.crushing_limited.begin(), c.crushing_limited.end());
+  p.partner.insert(p.partner.end(), c.partner.begin(), c.partner.end());
+  p.floe_id.insert(p.floe_id.end(), c.floe_id.begin(), c.floe_id.end());
+  pending_step_contact_steps_.insert(pending_step_contact_steps_.end(), c.size(), step);
+  step_contacts_total_ += c.size();
+}
+
+void ResultWriter::appendStepContacts() {
+  if (!vesselContactsEveryStep()) return;
+  Hdf5File& h = *h5_;
+  const VesselContactRecord& p = pending_step_contacts_;
+  const std::uint64_t m = p.size();
+  h.appendRows("/vessel_contacts/step", pending_step_contact_steps_.data(), m);
+  h.appendRows("/vessel_contacts/point_m", p.point_m.data(), m);
+  h.appendRows("/vessel_contacts/normal", p.normal.data(), m);
+  h.appendRows("/vessel_contacts/normal_force_N", p.normal_force_N.data(), m);
+  h.appendRows("/vessel_contacts/friction_force_N", p.friction_force_N.data(), m);
+  h.appendRows("/vessel_contacts/depth_m", p.depth_m.data(), m);
+  h.appendRows("/vessel_contacts/crushing_limited", p.crushing_limited.data(), m);
+  h.appendRows("/vessel_contacts/partner", p.partner.data(), m);
+  h.appendRows("/vessel_contacts/floe_id", p.floe_id.data(), m);
+  // Offsets only for the steps whose rows are written: a step's contacts may be buffered before its row.
+  h.appendRows("/vessel_contacts/offset", pending_step_contact_offsets_.data(), pending_step_contact_offsets_.size());
+  step_contacts_written_ += m;
+  pending_step_contacts_ = {};
+  pending_step_contact_steps_.clear();
+  pending_step_contact_offsets_.clear();
+}
+
 void ResultWriter::writeFractureEvents(const std::vector<FractureEvent>& events) {
   if (!h5_ || closed_) return;
   pending_events_.insert(pending_events_.end(), events.begin(), events.end());
@@ -601,6 +660,7 @@ void ResultWriter::saveState(StateWriter& out) {
   if (!h5_) return;
   out.put(events_written_);
   out.put(event_children_total_);
+  out.put(step_contacts_written_);
   out.put(static_cast<std::uint8_t>(vessel_written_ ? 1 : 0));
   const auto& entries = xdmf_->entries();
   out.put(static_cast<std::uint64_t>(entries.size()));
@@ -616,6 +676,7 @@ void ResultWriter::saveState(StateWriter& out) {
 void ResultWriter::truncateTo(StateReader& resume) {
   events_written_ = resume.get<std::uint64_t>();
   event_children_total_ = resume.get<std::uint64_t>();
+  step_contacts_written_ = step_contacts_total_ = resume.get<std::uint64_t>();
   vessel_written_ = resume.get<std::uint8_t>() != 0;
   const auto snapshots = resume.get<std::uint64_t>();
   if (snapshots > (std::uint64_t(1) << 32)) resume.fail("too many snapshots: " + std::to_string(snapshots));
@@ -643,6 +704,9 @@ void ResultWriter::truncateTo(StateReader& resume) {
     else if (name == "children_offset") h.truncateRows(path, events_written_ + 1);
     else h.truncateRows(path, events_written_);
   }
+  if (h.exists("/vessel_contacts"))
+    for (const std::string& name : h.listGroup("/vessel_contacts"))
+      h.truncateRows("/vessel_contacts/" + name, name == "offset" ? steps + 1 : step_contacts_written_);
   for (const std::string& name : h.listGroup("/snapshots")) {
     const std::string path = "/snapshots/" + name;
     if (std::find(kept.begin(), kept.end(), path) == kept.end()) h.remove(path);

@@ -118,6 +118,11 @@ class ResultWriter {
   void writeFractureEvents(const std::vector<FractureEvent>& events);   // buffered, appended at flush
   // The vessel's contacts of `step`, written into that step's snapshot (…/vessel_contacts) when it is taken.
   void setVesselContacts(std::int64_t step, VesselContactRecord contacts);
+  // With <output><vessel_contacts_every_step>: the contacts of the step whose row writeStep writes next,
+  // buffered and appended to /vessel_contacts with the time series (contact rows offset[r]..offset[r+1] belong
+  // to time-series row r).
+  bool vesselContactsEveryStep() const { return h5_ && scenario_.output.vessel_contacts_every_step; }
+  void addStepVesselContacts(std::int64_t step, const VesselContactRecord& contacts);
   void writeSummary(const RunSummary& summary);           // /summary attributes, then flush
   void flush();                                           // buffered rows to HDF5, H5Fflush, CSV fflush
   void close();                                           // flush, final XDMF, close files; idempotent
@@ -136,6 +141,7 @@ class ResultWriter {
   void writeRigAndScale();
   void writeTankGeometry();
   void appendPending();
+  void appendStepContacts();
 
   Scenario scenario_;   // copy: the output settings and the source path outlive the caller's object
   std::string csv_path_, hdf5_path_, xdmf_path_;
@@ -154,6 +160,12 @@ class ResultWriter {
   std::uint64_t vessel_fluid_triangles_ = 0;
   VesselContactRecord pending_contacts_;
   std::int64_t pending_contacts_step_ = -1;
+  // Every-step vessel contacts: buffered like the steps; totals as written (or buffered) so far.
+  VesselContactRecord pending_step_contacts_;
+  std::vector<std::int64_t> pending_step_contact_offsets_;   // one per buffered step: the running total after it
+  std::vector<std::int64_t> pending_step_contact_steps_;     // one per buffered contact: its step
+  std::uint64_t step_contacts_total_ = 0;     // contacts handed over, written or buffered
+  std::uint64_t step_contacts_written_ = 0;   // contact rows in the file
   bool closed_ = false;
 };
 

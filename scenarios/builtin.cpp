@@ -21,10 +21,10 @@ const BuiltinScenario* findBuiltinScenario(const std::string& name) {
   return nullptr;
 }
 
-Scenario loadScenario(const std::string& file_or_name) {
+Scenario loadScenario(const std::string& file_or_name, const std::vector<ScenarioOverride>& overrides) {
   if (const BuiltinScenario* b = findBuiltinScenario(file_or_name))
-    return readScenarioText(b->xml, "builtin:" + file_or_name, ".");
-  return readScenarioFile(file_or_name);
+    return readScenarioText(b->xml, "builtin:" + file_or_name, ".", overrides);
+  return readScenarioFile(file_or_name, overrides);
 }
 
 }  // namespace icetank

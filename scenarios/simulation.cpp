@@ -241,9 +241,16 @@ void Simulation::step() {
   record_.solver_converged = stats.converged;
   if (!stats.converged) ++solver_capped_steps_;
   recordVesselChannels();
-  // A snapshot step's vessel contacts, before fracture renumbers the floes (issue 17).
-  if (s.writer && s.writer->snapshotDue(w.step))
-    s.writer->setVesselContacts(w.step, collectVesselContacts(w, s.contacts, dt));
+  // The vessel's contacts of a snapshot step (and of every step when asked), before fracture renumbers the
+  // floes (issue 17).
+  if (s.writer) {
+    const bool snapshot = s.writer->snapshotDue(w.step), every = s.writer->vesselContactsEveryStep();
+    if (snapshot || every) {
+      VesselContactRecord contacts = collectVesselContacts(w, s.contacts, dt);
+      if (every) s.writer->addStepVesselContacts(w.step, contacts);
+      if (snapshot) s.writer->setVesselContacts(w.step, std::move(contacts));
+    }
+  }
 
   // 6. Fracture as one deferred batch (Sec. 5.5).
   record_.fractures = 0;

@@ -41,10 +41,7 @@ std::vector<ScenarioOverride> overridesFrom(const py::dict& d) {
 }
 
 Scenario loadScenarioWith(const std::string& name_or_path, const py::dict& overrides) {
-  const std::vector<ScenarioOverride> o = overridesFrom(overrides);
-  if (const BuiltinScenario* b = findBuiltinScenario(name_or_path))
-    return readScenarioText(b->xml, "builtin:" + name_or_path, ".", o);
-  return readScenarioFile(name_or_path, o);
+  return loadScenario(name_or_path, overridesFrom(overrides));
 }
 
 const char* kindName(SimulationType::Kind k) {

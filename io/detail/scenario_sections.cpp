@@ -142,6 +142,7 @@ void readOutputSection(XmlElement& e, OutputSettings& s) {
   }
   e.integer("snapshot_interval_steps", s.snapshot_interval_steps, atLeast(0));
   e.integer("console_interval_steps", s.console_interval_steps, atLeast(0));
+  e.boolean("vessel_contacts_every_step", s.vessel_contacts_every_step);
   if (e.text("checkpoint_file", s.checkpoint_file) && s.checkpoint_file.find('/') != std::string::npos)
     e.failAt("checkpoint_file", "a file name inside the output folder is expected, without '/'");
   e.number("checkpoint_interval_wall_s", s.checkpoint_interval_wall_s, closed(0, 1e9));

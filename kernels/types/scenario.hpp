@@ -207,6 +207,10 @@ struct OutputSettings {
   std::vector<std::string> channels;           // empty: all (contact_load, joint_load, hull_load, thrust, pose, velocity, rpy_rates)
   int snapshot_interval_steps = 10;            // floe snapshots every N steps; 0: none
   int console_interval_steps = 0;              // 0: about every 1 % of the run
+  // The vessel's contacts of every step under /vessel_contacts (docs/output.md), not only with the snapshots:
+  // for contact-level load studies (pressure distributions, contact statistics). Off by default: a dense run
+  // writes hundreds of contacts per step.
+  bool vessel_contacts_every_step = false;
   // Checkpoints (docs/output.md "Checkpoints"): written into the output folder every interval of wall time
   // and/or simulated time, and when the run is stopped by SIGINT/SIGTERM. Empty file name: none at all.
   std::string checkpoint_file = "checkpoint.ckpt";

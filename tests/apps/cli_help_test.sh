@@ -65,6 +65,8 @@ refused "unknown option '--scael'; did you mean '--scale'?" mesh inspect m.obj -
 refused "unknown option '--zzzzzz'" run default --zzzzzz
 refused "--threads 'abc' is not an integer; expected an integer in [0, 4096]" run default --threads abc
 refused "--set needs a value" check default --set
+refused "--set expects PATH=VALUE" run default --set novalue
+refused "--set cannot change a restarted run" run --restart "$WORK/none.ckpt" --set output/digits=3
 refused "--color wants generation, speed or id, got 'red'" render r.h5 --time 0 --png x.png --color red
 refused "usage: icetank COMMAND" # no command at all
 
@@ -74,6 +76,15 @@ if "$ICETANK" run default --steps 20 --threads 1 --out "$WORK/run" > "$WORK/run.
   elif ! grep -qE "^100 %  t = " "$WORK/run.log"; then fail "no plain 100 % line:"; cat "$WORK/run.log"
   else pass "progress to a file: $(grep -cE '^ *[0-9]+ %  t = ' "$WORK/run.log") plain lines"; fi
 else fail "run default --steps 20:"; cat "$WORK/run.log"; fi
+
+# run --set: an override reaches the run (its element is in the result), a wrong element is an input error.
+if "$ICETANK" run default --steps 5 --threads 1 --quiet --out "$WORK/set" --set output/vessel_contacts_every_step=true \
+    > "$WORK/set.log" 2>&1 && h5ls "$WORK/set/result.h5/vessel_contacts" | grep -q "^offset"; then
+  pass "run --set output/vessel_contacts_every_step=true writes /vessel_contacts"
+else fail "run --set did not reach the run:"; cat "$WORK/set.log"; fi
+"$ICETANK" run default --steps 5 --quiet --out "$WORK/set2" --set scene/ice/thicknes_m=1 > "$WORK/out" 2> "$WORK/err"
+if [ $? -eq 1 ] && grep -q "thicknes_m" "$WORK/err"; then pass "run --set with a wrong element: exit 1, $(head -1 "$WORK/err")"
+else fail "run --set scene/ice/thicknes_m=1 was not refused with exit 1"; cat "$WORK/err"; fi
 
 echo "$failures failure(s)"
 [ "$failures" -eq 0 ]

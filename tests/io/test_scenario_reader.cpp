@@ -148,6 +148,7 @@ TEST_CASE("every element of the full example lands in its Scenario field", "[io]
   CHECK(o.channels == std::vector<std::string>{"contact_load", "joint_load", "pose"});
   CHECK(o.snapshot_interval_steps == 50);
   CHECK(o.console_interval_steps == 100);
+  CHECK(o.vessel_contacts_every_step);
 }
 
 TEST_CASE("dynamic positioning, mooring lines, thrust and built-in hull parameters are read",

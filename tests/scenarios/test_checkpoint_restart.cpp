@@ -105,11 +105,12 @@ void checkSameResults(const fs::path& a_dir, const fs::path& b_dir, std::int64_t
   const std::vector<std::int64_t> step = b.read<std::int64_t>("/timeseries/step");
   REQUIRE(step.size() == static_cast<std::size_t>(steps));
   for (std::size_t k = 0; k < step.size(); ++k) REQUIRE(step[k] == static_cast<std::int64_t>(k + 1));   // once each
-  for (const char* group : {"/timeseries", "/counters", "/events/fracture"})
-    for (const std::string& name : a.listGroup(group)) {
+  for (const char* group : {"/timeseries", "/counters", "/events/fracture", "/vessel_contacts"})
+    for (const std::string& name : a.exists(group) ? a.listGroup(group) : std::vector<std::string>{}) {
       INFO(group << "/" << name);
       CHECK(a.read<double>(std::string(group) + "/" + name) == b.read<double>(std::string(group) + "/" + name));
     }
+  CHECK(a.exists("/vessel_contacts") == b.exists("/vessel_contacts"));
   CHECK(a.listGroup("/snapshots") == b.listGroup("/snapshots"));
   CHECK(a.stringAttribute("/summary", "status") == "completed");
   CHECK(b.stringAttribute("/summary", "status") == "completed");
@@ -161,7 +162,11 @@ TEST_CASE("towing with fracture: checkpoint, stop and restart end in the uninter
           "[scenarios][checkpoint]") {
   // The default towing test with fracture: the first fracture comes at step 210, the next at 265, so the
   // checkpoint at 240 has broken floes (new ids, generations) behind it and fractures ahead of it.
-  checkRestartEqualsWhole(loadScenario("default"), "default", 320, 240, 37);
+  // Every step's vessel contacts on (the bow meets the ice at step 200): their rows are cut back too.
+  // (As an override: a restart reads the scenario from the checkpoint's XML.)
+  const Scenario sc = builtinWith("default", {{"output/vessel_contacts_every_step", "true"}});
+  REQUIRE(sc.output.vessel_contacts_every_step);
+  checkRestartEqualsWhole(sc, "default", 320, 240, 37);
 }
 
 TEST_CASE("DP in breaking ice: the controller and the fractures continue exactly after a restart",

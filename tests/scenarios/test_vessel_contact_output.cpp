@@ -73,3 +73,60 @@ TEST_CASE("the vessel's contacts at a snapshot add up to the step's contact load
   CHECK(contacts_seen > 0);   // the last two snapshots are in the ice
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("the vessel's contacts of every step add up to each step's contact load", "[scenarios][output]") {
+  // <output><vessel_contacts_every_step>: one flat row per contact, offsets per time-series row. Oracles: the
+  // rows of each step sum to that step's contact_force_N (another summation path), their count is the
+  // step's vessel_contacts counter, and a snapshot step's rows are its snapshot's contacts, bit for bit.
+  const auto dir = std::filesystem::temp_directory_path() / ("icetank_test_step_contacts_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  Scenario sc = loadScenario("default");
+  sc.output.snapshot_interval_steps = 125;
+  sc.output.vessel_contacts_every_step = true;
+  SimulationOptions o;
+  o.output_directory = dir.string();
+  o.steps = 300;   // the bow is in the ice from step 200: a hundred steps with contacts
+  {
+    Simulation sim(sc, o);
+    sim.run();
+  }
+  const Hdf5File h((dir / "result.h5").string(), Hdf5File::Mode::ReadOnly);
+  const auto offset = h.read<std::int64_t>("/vessel_contacts/offset");
+  const auto step_of = h.read<std::int64_t>("/vessel_contacts/step");
+  const auto steps = h.read<std::int64_t>("/timeseries/step");
+  const auto counted = h.read<std::int64_t>("/counters/vessel_contacts");
+  const auto force = h.read<double>("/timeseries/contact_force_N");
+  const auto n = h.read<double>("/vessel_contacts/normal");
+  const auto fn = h.read<double>("/vessel_contacts/normal_force_N");
+  const auto ft = h.read<double>("/vessel_contacts/friction_force_N");
+  REQUIRE(steps.size() == 300);
+  REQUIRE(offset.size() == steps.size() + 1);
+  CHECK(offset.front() == 0);
+  REQUIRE(static_cast<std::size_t>(offset.back()) == fn.size());
+  REQUIRE(step_of.size() == fn.size());
+  CHECK(h.read<double>("/vessel_contacts/point_m").size() == 3 * fn.size());
+  CHECK(h.stringAttribute("/vessel_contacts/normal_force_N", "units") == "N");
+  std::size_t rows_with_contacts = 0;
+  for (std::size_t r = 0; r < steps.size(); ++r) {
+    INFO("row " << r);
+    REQUIRE(offset[r + 1] >= offset[r]);
+    const auto first = static_cast<std::size_t>(offset[r]), last = static_cast<std::size_t>(offset[r + 1]);
+    CHECK(static_cast<std::int64_t>(last - first) == counted[r]);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t k = first; k < last; ++k) {
+      CHECK(step_of[k] == steps[r]);
+      sum += fn[k] * Eigen::Vector3d(n[3 * k], n[3 * k + 1], n[3 * k + 2]) +
+             Eigen::Vector3d(ft[3 * k], ft[3 * k + 1], ft[3 * k + 2]);
+    }
+    const Eigen::Vector3d f_ts(force[3 * r], force[3 * r + 1], force[3 * r + 2]);
+    CHECK((sum - f_ts).norm() <= 1e-9 * (1 + f_ts.norm()));
+    rows_with_contacts += last > first ? 1 : 0;
+  }
+  CHECK(rows_with_contacts >= 50);
+  // The snapshot at step 250 holds the same contacts as row 249 of the every-step record.
+  const std::size_t first = static_cast<std::size_t>(offset[249]), last = static_cast<std::size_t>(offset[250]);
+  const auto snap = h.read<double>("/snapshots/000250/vessel_contacts/normal_force_N");
+  REQUIRE(snap.size() == last - first);
+  CHECK(std::equal(snap.begin(), snap.end(), fn.begin() + static_cast<std::ptrdiff_t>(first)));
+  std::filesystem::remove_all(dir);
+}

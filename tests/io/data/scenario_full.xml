@@ -115,6 +115,7 @@
     <channels>contact_load joint_load pose</channels>
     <snapshot_interval_steps>50</snapshot_interval_steps>
     <console_interval_steps>100</console_interval_steps>
+    <vessel_contacts_every_step>true</vessel_contacts_every_step>
     <checkpoint_file>checkpoint.ckpt</checkpoint_file>
     <checkpoint_interval_wall_s>1800</checkpoint_interval_wall_s>
     <checkpoint_interval_sim_s>0</checkpoint_interval_sim_s>
