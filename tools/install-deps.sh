@@ -12,6 +12,12 @@ packages=(
   clang libclang-rt-14-dev   # tools/sanitize.sh and tools/fuzz.sh (ASan, UBSan, libFuzzer), run by CI
   chromium
 )
+# --tests: also the programs the tests check our outputs with (tools/test.sh passes it): ffmpeg/ffprobe
+# decode `icetank render --movie`, ParaView's pvpython reads result.xmf (issue 17). About 150 MB of
+# packages, so the quick start's run command does not install them.
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(ffmpeg paraview python3-paraview)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,8 +1,8 @@
 #!/bin/bash
 # icetank render --movie (issue 17, item 7): an MP4 that ffprobe decodes as H.264 in yuv420p with even
 # dimensions (the frame width asked for is odd) and one frame per snapshot; without ffmpeg on PATH the
-# command says which package to install. Skipped (exit 77) when ffmpeg or ffprobe is absent: Debian's
-# ffmpeg is about 51 MB of packages, left out of tools/install-deps.sh for the CI budget.
+# command says which package to install. Skipped (exit 77) when ffmpeg or ffprobe is absent; tools/test.sh
+# installs Debian's ffmpeg (tools/install-deps.sh --tests), so CI runs it.
 # usage: render_movie_test.sh ICETANK_BINARY SOURCE_DIR WORK_DIR
 set -u
 ICETANK=$1

@@ -1,8 +1,8 @@
 #!/bin/bash
 # The XDMF file opened by a real reader (issue 17, item 1): ParaView's pvpython reads result.xmf of a short
 # default run and finds the floes, the vessel and the tank at two times, the vessel moved by the tow.
-# Skipped (exit 77) without pvpython: Debian's paraview and python3-paraview are about 97 MB of packages on
-# top of the build dependencies, too much for the CI budget, so tools/install-deps.sh does not install them.
+# Skipped (exit 77) without pvpython (Debian's paraview and python3-paraview, about 100 MB of packages):
+# tools/test.sh installs them (tools/install-deps.sh --tests), so CI runs it; a plain build may not have them.
 # usage: xdmf_paraview_test.sh ICETANK_BINARY SOURCE_DIR WORK_DIR
 set -u
 ICETANK=$1
