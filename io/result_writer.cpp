@@ -340,6 +340,7 @@ void ResultWriter::createTimeSeries() {
   for (const IntCounter& c : kIntCounters) series(std::string("/counters/") + c.dataset, "1", true, 1);
   series("/counters/solver_iterations", "1", true, 1);
   series("/counters/solver_residual_mps", "m/s", false, 1);
+  series("/counters/solver_vessel_residual_mps", "m/s", false, 1);
   series("/counters/solver_error_estimate", "1", false, 1);
   series("/counters/solver_converged", "1", true, 1);
   series("/counters/kinetic_energy_J", "J", false, 1);
@@ -417,6 +418,7 @@ void ResultWriter::appendPending() {
       putI(std::string("/counters/") + c.dataset, [&](const StepRecord& r) { return r.*(c.member); });
     putI("/counters/solver_iterations", [](const StepRecord& r) { return r.solver_iterations; });
     putD("/counters/solver_residual_mps", [](const StepRecord& r) { return r.solver_residual; });
+    putD("/counters/solver_vessel_residual_mps", [](const StepRecord& r) { return r.solver_vessel_residual; });
     putD("/counters/solver_error_estimate", [](const StepRecord& r) { return r.solver_error; });
     putI("/counters/solver_converged", [](const StepRecord& r) { return r.solver_converged ? 1 : 0; });
     putD("/counters/kinetic_energy_J", [](const StepRecord& r) { return r.kinetic_energy_J; });

@@ -237,6 +237,7 @@ void Simulation::step() {
   record_.patches = static_cast<std::int64_t>(s.patches.patches.size());
   record_.solver_iterations = stats.iterations;
   record_.solver_residual = stats.residual_mps;
+  record_.solver_vessel_residual = stats.vessel_residual_mps;
   record_.solver_error = stats.error_estimate;
   record_.solver_converged = stats.converged;
   if (!stats.converged) ++solver_capped_steps_;

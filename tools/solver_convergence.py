@@ -52,6 +52,9 @@ def run_stats(path, skip_s):
         t = f["/timeseries/time_s"][:]
         fc = f["/timeseries/contact_force_N"][:]
         res = f["/counters/solver_residual_mps"][:]
+        # The hull's rows alone (written since 17 Dec 2026; older files: nan).
+        vres = (f["/counters/solver_vessel_residual_mps"][:] if "/counters/solver_vessel_residual_mps" in f
+                else np.full_like(res, np.nan))
         it = f["/counters/solver_iterations"][:]
         conv = f["/counters/solver_converged"][:] if "/counters/solver_converged" in f else np.ones_like(it)
         solve = f["/timings/solve_s"][:]
@@ -66,6 +69,7 @@ def run_stats(path, skip_s):
     return xml_text, status, {
         "mean": fh.mean(), "std": fh.std(), "p99": np.percentile(fh, 99), "max": fh.max(),
         "res_med": np.median(res[keep]), "res_p95": np.percentile(res[keep], 95),
+        "vres_med": np.median(vres[keep]), "vres_p95": np.percentile(vres[keep], 95),
         "it_mean": it[keep].mean(), "it_p95": np.percentile(it[keep], 95),
         "capped": 1.0 - conv[keep].mean(), "solve_ms": 1e3 * solve[keep].mean(),
     }
@@ -104,8 +108,8 @@ def main():
                       key=lambda k: (k[1], k[2] == 0, -k[2] if k[2] else k[3], k[4]))
         print(f"\n### {desc}\n")
         print("| solver | tolerance | seeds | mean [kN] | std [kN] | p99 [kN] | max [kN] | residual median / p95 [m/s] "
-              "| iterations mean / p95 | capped | solve [ms/step] |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+              "| hull residual median / p95 [m/s] | iterations mean / p95 | capped | solve [ms/step] |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for k in keys:
             runs = groups[k]
             cells = []
@@ -117,6 +121,7 @@ def main():
                 tol += ", twin"
             print(f"| {k[1]} | {tol} | {len(runs)} | " + " | ".join(cells) +
                   f" | {ens(runs, 'res_med')[0]:.2e} / {ens(runs, 'res_p95')[0]:.2e}"
+                  f" | {ens(runs, 'vres_med')[0]:.2e} / {ens(runs, 'vres_p95')[0]:.2e}"
                   f" | {ens(runs, 'it_mean')[0]:.1f} / {ens(runs, 'it_p95')[0]:.0f}"
                   f" | {100*ens(runs, 'capped')[0]:.2f} % | {ens(runs, 'solve_ms')[0]:.3g} |")
         # Halving criterion between consecutive tolerances of each solver, and the twin's chaos floor.

@@ -49,6 +49,7 @@ struct StepRecord {
   std::int64_t fractures = 0;
   std::int32_t solver_iterations = 0;
   double solver_residual = 0;        // largest complementarity violation at the end of the solve [m/s]
+  double solver_vessel_residual = 0; // the same over the vessel's contacts only: the rows the hull load comes from [m/s]
   double solver_error = 0;           // estimated impulse error / largest impulse after the solve (error control)
   bool solver_converged = true;      // the tolerance was met within the iteration cap
   double kinetic_energy_J = 0;       // of all dynamic bodies

@@ -123,6 +123,14 @@ TEST_CASE("the vessel's contacts of every step add up to each step's contact loa
     rows_with_contacts += last > first ? 1 : 0;
   }
   CHECK(rows_with_contacts >= 50);
+  // The hull's residual is the field's maximum over a subset of its rows: never above it, 0 without contacts.
+  const auto residual = h.read<double>("/counters/solver_residual_mps");
+  const auto hull_residual = h.read<double>("/counters/solver_vessel_residual_mps");
+  REQUIRE(hull_residual.size() == steps.size());
+  for (std::size_t r = 0; r < steps.size(); ++r) {
+    CHECK(hull_residual[r] <= residual[r]);
+    if (counted[r] == 0) CHECK(hull_residual[r] == 0);
+  }
   // The snapshot at step 250 holds the same contacts as row 249 of the every-step record.
   const std::size_t first = static_cast<std::size_t>(offset[249]), last = static_cast<std::size_t>(offset[250]);
   const auto snap = h.read<double>("/snapshots/000250/vessel_contacts/normal_force_N");
