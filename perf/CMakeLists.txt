@@ -19,4 +19,5 @@ icetank_add_benchmark(colouring_bench colouring_bench.cpp)
 icetank_add_benchmark(step_bench step_bench.cpp)
 icetank_add_benchmark(scene_step_bench scaling/scene_step_bench.cpp)
 icetank_add_benchmark(gate_workloads gate/gate_workloads.cpp)
+target_compile_definitions(gate_workloads PRIVATE ICETANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")   # perf/gate/ data
 icetank_add_benchmark(jammed_bench jammed_bench.cpp)   # issue 20: jammed, contact-dominated fields

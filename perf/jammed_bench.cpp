@@ -4,7 +4,7 @@
 // from that one state at 1 and 2 threads.
 //
 //   jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] [--write-floes FILE]
-//                [--from-floes FILE] [--callgrind]
+//                [--from-floes FILE] [--box-hull] [--checkpoint-out FILE] [--from-checkpoint FILE] [--callgrind]
 //
 // The jammed state is a checkpoint (docs/output.md "Checkpoints"), so both thread counts start from the same
 // bits and must end with the same hash. Prints per thread count: floes, manifolds and contact points per step,
@@ -13,11 +13,14 @@
 // saves the jammed field with its velocities as a floe file (io/floe_file.hpp) that another engine can load;
 // --from-floes starts from such a file (the same scene otherwise) instead of generating and jamming.
 // --callgrind: wraps only the K timed steps at 1 thread in CALLGRIND_TOGGLE_COLLECT (run under
-// `valgrind --tool=callgrind --collect-atstart=no`) and skips the 2-thread run.
+// `valgrind --tool=callgrind --collect-atstart=no`) and skips the 2-thread run. --box-hull: the drillship's
+// hull replaced by a box of its size (scenarios/bench_jammed_scene.hpp), the scene that runs under valgrind.
+// --checkpoint-out FILE keeps the jammed state (a checkpoint of this scene); --from-checkpoint FILE times from
+// it without jamming (the same --floes and --box-hull; under valgrind this is the way in: a jammed pack
+// overlaps by the solver's penetration and rafted floes, which a floe file refuses).
 #include "io/floe_file.hpp"
-#include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/builtin.hpp"
+#include "scenarios/bench_jammed_scene.hpp"
 #include "scenarios/simulation.hpp"
 #include "scenarios/simulation_checkpoint.hpp"
 
@@ -37,56 +40,6 @@ using namespace icetank;
 namespace fs = std::filesystem;
 
 namespace {
-
-// The field region for about n floes: 95 % of it is ice, a 4-12 m floe of the dense generator covers about
-// 42 m^2 with the vessel's clearance (measured: a 33 m^2 guess gave 1340 floes for 2000), length twice the
-// width.
-struct Region {
-  double length_m, width_m;
-};
-Region regionFor(std::int64_t n) {
-  const double area_m2 = static_cast<double>(n) * 42.0 / 0.95;
-  const double width = std::sqrt(area_m2 / 2.0);
-  return {2.0 * width, width};
-}
-
-Scenario jammedScenario(std::int64_t n, const std::string& floe_file) {
-  const Region r = regionFor(n);
-  const double tank_length = r.length_m + 40, tank_width = r.width_m + 20;
-  auto num = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    return std::string(buf);
-  };
-  std::vector<ScenarioOverride> o = {
-      {"simulation/duration_s", "100000"},
-      {"scene/tank/length_m", num(tank_length)},
-      {"scene/tank/width_m", num(tank_width)},
-      {"scene/vessel/initial_position_m@x", num(tank_length - 150)},
-      {"scene/simulation_type/dp/setpoint@x_m", num(tank_length - 150)},
-      {"scene/fluid/current_mps@x", "1.0"},
-      {"scene/fluid/current_turn_rate_radps", "0"},
-      {"scene/fluid/ice_initial_velocity_mps@x", "1.0"},
-      {"output/csv_file", ""},
-      {"output/snapshot_interval_steps", "0"},
-  };
-  if (floe_file.empty()) {
-    o.insert(o.end(), {{"scene/ice_field/x_min_m", "20"},
-                       {"scene/ice_field/x_max_m", num(tank_length - 20)},
-                       {"scene/ice_field/y_min_m", num(-r.width_m / 2)},
-                       {"scene/ice_field/y_max_m", num(r.width_m / 2)},
-                       {"scene/ice_field/concentration", "0.95"},
-                       {"scene/ice_field/d_min_m", "4"},
-                       {"scene/ice_field/d_max_m", "12"}});
-    return readScenarioText(findBuiltinScenario("dp_fullscale")->xml, "builtin:dp_fullscale", ".", o);
-  }
-  // The same scene around a floe file: the field element replaced by kind="file".
-  std::string xml = findBuiltinScenario("dp_fullscale")->xml;
-  const auto a = xml.find("<ice_field"), b = xml.find("</ice_field>");
-  xml.replace(a, b + 12 - a, "<ice_field kind=\"file\"><floe_file>" + fs::absolute(floe_file).string() +
-                                 "</floe_file></ice_field>");
-  return readScenarioText(xml, "builtin:dp_fullscale+" + floe_file, ".", o);
-}
 
 void writeJammedFloes(const World& w, const std::string& path) {
   const FloeBuffers& f = w.floes;
@@ -119,6 +72,7 @@ Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t s
   o.restart = std::make_shared<const Checkpoint>(readCheckpointFile(checkpoint));
   o.restart_path = checkpoint;
   o.checkpoint_interval_wall_s = 0;
+  o.write_output = false;   // the result files of the jam's directory are not needed (nor there, with --from-checkpoint)
   Simulation sim(sc, o);
   Timed t;
   const auto before = sim.stageTimes();
@@ -156,8 +110,8 @@ double percentile(std::vector<double> v, double p) {
 int main(int argc, char** argv) {
   std::int64_t floes = 10000, steps = 20, jam_steps = 4000;
   double min_manifolds = 2.0;
-  std::string write_floes, from_floes;
-  bool callgrind = false;
+  std::string write_floes, from_floes, checkpoint_out, from_checkpoint;
+  bool callgrind = false, box_hull = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -168,20 +122,24 @@ int main(int argc, char** argv) {
     else if (a == "--write-floes" && has_value) write_floes = argv[++i];
     else if (a == "--from-floes" && has_value) from_floes = argv[++i];
     else if (a == "--callgrind") callgrind = true;
+    else if (a == "--box-hull") box_hull = true;
+    else if (a == "--checkpoint-out" && has_value) checkpoint_out = argv[++i];
+    else if (a == "--from-checkpoint" && has_value) from_checkpoint = argv[++i];
     else {
       std::fprintf(stderr, "usage: jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] "
-                           "[--write-floes FILE] [--from-floes FILE] [--callgrind]\n");
+                           "[--write-floes FILE] [--from-floes FILE] [--box-hull] [--checkpoint-out FILE] "
+                           "[--from-checkpoint FILE] [--callgrind]\n");
       return 2;
     }
   }
   Runtime runtime(2);
-  const Scenario sc = jammedScenario(floes, from_floes);
+  const Scenario sc = jammedScenario(floes, from_floes, box_hull);
   const fs::path dir = fs::temp_directory_path() / ("icetank_jammed_" + std::to_string(::getpid()));
   fs::remove_all(dir);
 
   // 1. Jam: drive the field against the wall and the vessel until it holds M manifolds per floe.
-  std::string checkpoint;
-  {
+  std::string checkpoint = from_checkpoint;
+  if (checkpoint.empty()) {
     SimulationOptions o;
     o.output_directory = dir.string();
     o.checkpoint_interval_wall_s = 0;
@@ -226,6 +184,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     checkpoint = sim.checkpointPath();
+    if (!checkpoint_out.empty()) {
+      fs::copy_file(checkpoint, checkpoint_out, fs::copy_options::overwrite_existing);
+      std::printf("# jammed state written to %s\n", checkpoint_out.c_str());
+    }
   }
 
   // 2. The same K steps from the jammed state at 1 and 2 threads.

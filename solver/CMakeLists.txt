@@ -9,5 +9,5 @@ target_sources(icetank_solver PRIVATE crushing_constraint.cpp)
 target_sources(icetank_solver PRIVATE hull_load_split.cpp)
 # Contact solver (Metrikin Sec. 5.4, 5.6): graph-coloured PGS, friction, prismatic joint, split impulse.
 target_sources(icetank_solver PRIVATE contact_solver.cpp apgd.cpp graph_colouring.cpp prismatic_joint.cpp split_impulse.cpp
-                                      detail/solver_bodies.cpp detail/contact_rows.cpp detail/neighbour_contacts.cpp)
+                                      detail/solver_bodies.cpp detail/contact_rows.cpp detail/pgs_rows.cpp detail/neighbour_contacts.cpp)
 # The settings it reads are plain types of kernels/types (scenario.hpp); it does not depend on io/.

@@ -157,7 +157,7 @@ SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contact
   if (settings.method == SimulationSettings::Solver::Apgd)
     iterateApgd(contacts, settings, joint_impulse, stats);
   else
-    iteratePgs(views, settings, joint_impulse, stats);
+    iteratePgs(contacts, settings, joint_impulse, stats);
 
   if (settings.compute_residual) {
     const ResidualKernel residual{views, pyramid};
@@ -197,17 +197,21 @@ SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contact
   return stats;
 }
 
-void ContactSolver::iteratePgs(const SweepViews& views, const SolverSettings& settings,
+void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& settings,
                                std::vector<Vector5>& joint_impulse, SolverStats& stats) {
   const bool pyramid = settings.friction == SimulationSettings::Friction::Pyramid;
   const bool has_copies = bodies_.copies > 0;
   const bool controlled = settings.tolerance > 0;
-  const VelocityKernel iterate{views, pyramid};
-  const auto change = rows_.change_Ns, scale = rows_.scale_Ns;
+  // The rows in sweep order (pgs_rows.hpp), with the warm-started impulses; copied back at the end.
+  buildPgsRows(colouring_, rows_, contacts, pgs_rows_);
+  loadPgsImpulses(pgs_rows_, contacts);
+  const PgsVelocityKernel iterate(pgs_rows_, bodies_, pyramid);
+  const auto change = pgs_rows_.change_Ns, scale = pgs_rows_.scale_Ns;
+  const std::int64_t slots = pgs_rows_.slots;
   ConvergenceMonitor monitor;
   stats.converged = !controlled;
   for (int it = 0; it < settings.max_iterations; ++it) {
-    sweep(iterate);
+    sweepPgsRows(pgs_rows_, iterate);
     double joint_change = 0, joint_scale = 0;
     for (std::size_t j = 0; j < joint_rows_.size(); ++j) {
       joint_change = maxOf(joint_change, solveJointRows(joint_rows_[j], bodies_, bodies_.v_mps, bodies_.w_radps,
@@ -223,7 +227,7 @@ void ContactSolver::iteratePgs(const SweepViews& views, const SolverSettings& se
       // ordered).
       using Pair = Eigen::Vector2d;
       const Pair r = parallelReduceOrdered<Pair>(
-          "icetank::solver::change", rows_.manifolds, Pair(0, 0),
+          "icetank::solver::change", slots, Pair(0, 0),
           [=](Index b, Index e) {
             Pair p(0, 0);
             for (Index m = b; m < e; ++m) p = Pair(maxOf(p.x(), change(m)), maxOf(p.y(), scale(m)));
@@ -239,6 +243,7 @@ void ContactSolver::iteratePgs(const SweepViews& views, const SolverSettings& se
       }
     }
   }
+  storePgsImpulses(pgs_rows_, contacts);
 }
 
 void vesselContactLoad(const World& world, const ContactBuffers& contacts, double dt_s, Eigen::Vector3d& force_N,

@@ -26,6 +26,7 @@
 #include "solver/apgd_workspace.hpp"
 #include "solver/detail/contact_rows.hpp"
 #include "solver/detail/joint_rows.hpp"
+#include "solver/detail/pgs_rows.hpp"
 #include "solver/detail/solver_bodies.hpp"
 #include "solver/graph_colouring.hpp"
 #include "solver/prismatic_joint.hpp"
@@ -121,13 +122,14 @@ class ContactSolver {
   // The iterations after the warm start: graph-coloured projected Gauss-Seidel, or accelerated projected
   // gradient descent over all rows at once (solver/apgd.cpp). Both leave the impulses in `contacts` and
   // joint_impulse and the velocities in bodies_.
-  void iteratePgs(const solver_detail::SweepViews& views, const SolverSettings& settings,
+  void iteratePgs(ContactBuffers& contacts, const SolverSettings& settings,
                   std::vector<solver_detail::Vector5>& joint_impulse, SolverStats& stats);
   void iterateApgd(ContactBuffers& contacts, const SolverSettings& settings,
                    std::vector<solver_detail::Vector5>& joint_impulse, SolverStats& stats);
 
   solver_detail::SolverBodies bodies_;
   solver_detail::ContactRows rows_;
+  solver_detail::PgsRows pgs_rows_;   // the rows in sweep order for the PGS iterations (pgs_rows.hpp)
   std::vector<solver_detail::JointRows> joint_rows_;
   ApgdWorkspace apgd_;
   Vec3Buffer pseudo_v_{"solver.pseudo_v_mps", 0};

@@ -20,11 +20,13 @@
 #include "kernels/runtime.hpp"
 #include "collision/narrow_phase.hpp"
 #include "scenarios/bench_fracture_scene.hpp"
+#include "scenarios/bench_jammed_scene.hpp"
 #include "scenarios/bench_scenes.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/hulls.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 #include "scenarios/simulation.hpp"
+#include "scenarios/simulation_checkpoint.hpp"
 #include "solver/contact_solver.hpp"
 #include "solver/detail/neighbour_contacts.hpp"
 #include "tests/solver/test_crushing_meshes.hpp"
@@ -309,6 +311,35 @@ void wholeStep() {
               static_cast<unsigned long long>(sim.stateHash()));
 }
 
+void jammed() {
+  // perf/jammed_bench's scene (issue 20) with the box hull (the ship's pieces do not build under valgrind) at
+  // ~600 floes (508 after generation), restarted from the jammed state that benchmark wrote
+  // (perf/gate/jammed_600.ck: `jammed_bench --floes 600 --box-hull --checkpoint-out FILE`, 1.0 manifolds per
+  // floe, 227 steps of jamming that would take minutes under valgrind). One step outside the measured region;
+  // the measured step runs at the default tolerance, so the count is the kernels times the iterations of a
+  // contact-dominated solve. A change of the checkpoint format or of this scene needs the file written again.
+  const Scenario sc = jammedScenario(600, "", true);
+  const std::string path = ICETANK_SOURCE_DIR "/perf/gate/jammed_600.ck";
+  SimulationOptions opt;
+  opt.restart = std::make_shared<const Checkpoint>(readCheckpointFile(path));
+  opt.restart_path = path;
+  opt.checkpoint_interval_wall_s = 0;
+  opt.write_output = false;
+  Simulation sim(sc, opt);
+  sim.step();
+  int iterations = 0;
+  std::int64_t manifolds = 0;
+  {
+    Measured m("jammed");
+    sim.step();
+    iterations = sim.lastRecord().solver_iterations;
+    manifolds = sim.lastManifolds();
+  }
+  std::printf("gate_check jammed_floes=%lld manifolds=%lld solver_iterations=%d hash=0x%016llx\n",
+              static_cast<long long>(sim.world().floes.size()), static_cast<long long>(manifolds), iterations,
+              static_cast<unsigned long long>(sim.stateHash()));
+}
+
 struct Stage {
   const char* name;
   std::function<void()> run;
@@ -320,7 +351,8 @@ const Stage kStages[] = {{"broad_phase", broadPhase, true}, {"narrow_phase", nar
                          {"colouring", colouring, true},    {"solve", solve, true},
                          {"fluid", fluid, true},            {"slicing", slicing, true},
                          {"fracture", fracture, false},     {"icefield", iceField, true},
-                         {"hdf5", hdf5, true},              {"step", wholeStep, true}};
+                         {"hdf5", hdf5, true},              {"step", wholeStep, true},
+                         {"jammed", jammed, true}};
 
 }  // namespace
 
