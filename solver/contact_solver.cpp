@@ -203,7 +203,7 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
   const bool has_copies = bodies_.copies > 0;
   const bool controlled = settings.tolerance > 0;
   // The rows in sweep order (pgs_rows.hpp), with the warm-started impulses; copied back at the end.
-  buildPgsRows(colouring_, rows_, contacts, pgs_rows_);
+  buildPgsRows(colouring_, rows_, contacts, bodies_, pgs_rows_);
   loadPgsImpulses(pgs_rows_, contacts);
   const PgsVelocityKernel iterate(pgs_rows_, bodies_, pyramid);
   const auto change = pgs_rows_.change_Ns, scale = pgs_rows_.scale_Ns;

@@ -22,7 +22,7 @@ void copy3(const V& to, std::int64_t j, const V& from, std::int64_t i) {
 }  // namespace
 
 void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const ContactBuffers& contacts,
-                  PgsRows& out) {
+                  const SolverBodies& bodies, PgsRows& out) {
   const std::int64_t coloured = static_cast<std::int64_t>(colouring.order.size());
   const std::int64_t slots = coloured + static_cast<std::int64_t>(colouring.sequential.size());
   out.slots = slots;
@@ -57,6 +57,8 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   growTo(out.t2, total);
   growTo(out.ra_m, total);
   growTo(out.rb_m, total);
+  growTo(out.response_a, total);
+  growTo(out.response_b, total);
   growTo(out.normal_mass_kg, total);
   growTo(out.tangent_mass_kg, total);
   growTo(out.axis_mass_kg, total);
@@ -70,6 +72,10 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   const PgsRows& o = out;
   const auto first = o.first, contact = o.contact;
   const auto n = o.n, t1 = o.t1, t2 = o.t2, ra = o.ra_m, rb = o.rb_m;
+  const auto ka = o.response_a, kb = o.response_b;
+  const auto body_a = o.body_a, body_b = o.body_b;
+  const auto ii = bodies.inv_inertia_perkgm2;
+  const auto dyn = bodies.dynamic;
   const auto nmass = o.normal_mass_kg, tmass = o.tangent_mass_kg;
   const auto amass = o.axis_mass_kg;
   const auto mu = o.mu, target = o.target_vn_mps, limit = o.limit_Ns;
@@ -82,6 +88,7 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   const std::int64_t* const sequential = colouring.sequential.data();
   parallelFor("icetank::solver::pgs_rows", slots, [=](Index s) {
     const std::int64_t m = s < coloured ? order[s] : sequential[s - coloured];
+    const std::int64_t a = body_a(s), b = body_b(s);
     std::int64_t j = first(s);
     for (std::int64_t i = off(m); i < off(m + 1); ++i, ++j) {
       contact(j) = i;
@@ -97,6 +104,17 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
       mu(j) = rmu(i);
       target(j) = rtarget(i);
       limit(j) = climit(i);
+      // I^-1 (r x d) for d = n, t1, t2 (symMul of the world inverse inertia), zero for a body without impulses.
+      const Eigen::Vector3d r_a = load3(rra, i), r_b = load3(rrb, i);
+      const Eigen::Vector3d d[3] = {load3(cn, i), load3(ct1, i), load3(ct2, i)};
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d ga = dyn(a) ? symMul(ii, a, r_a.cross(d[k])) : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d gb = dyn(b) ? symMul(ii, b, r_b.cross(d[k])) : Eigen::Vector3d::Zero();
+        for (int c = 0; c < 3; ++c) {
+          ka(j, 3 * k + c) = ga[c];
+          kb(j, 3 * k + c) = gb[c];
+        }
+      }
     }
   });
 }

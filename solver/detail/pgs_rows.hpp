@@ -4,16 +4,20 @@
 //
 // ContactRows and ContactBuffers are indexed by contact, and a colour takes every few manifolds of the
 // contact order: one velocity sweep then read each row's 20-odd values from 15 arrays at scattered places,
-// and every manifold re-read both bodies' velocities and inertia from memory for every row. Here the rows are
-// copied once per step into slots in the order the sweep visits them (colour 0's manifolds, colour 1's, ...,
-// then the sequential part), so a colour is one contiguous range of manifold slots and each manifold's
-// contacts are one contiguous range of contact slots: the sweep streams through memory, needs no order
-// array (a colour's work is `parallelFor` over a slot range), and keeps both bodies' velocities and inverse
-// inertia in registers across the manifold's rows, writing each velocity back once.
-//
-// The arithmetic is that of the contact-ordered kernel it replaced (same expressions in the same order;
-// the project builds with -ffp-contract=off), so the iterations give the same bits: only memory traffic and
-// address arithmetic change. Impulses are copied in after the warm start and out before the residual.
+// and every row re-read both bodies' velocities and inertia from memory and recomputed the angular response
+// I^-1 (r x p) of each impulse (a cross product and a symmetric 3x3 product per body and row). Here the rows
+// are laid out once per step in slots in the order the sweep visits them (colour 0's manifolds, colour 1's,
+// ..., then the sequential part), so
+//   - a colour is one contiguous range of manifold slots and each manifold's contacts one contiguous range of
+//     contact slots: the sweep streams through memory and needs no order array (a colour's work is
+//     `parallelFor` over a slot range);
+//   - each contact slot carries the angular responses I_a^-1 (r_a x d) and I_b^-1 (r_b x d) of its three
+//     directions d = n, t1, t2 (Bullet's and PhysX's solver rows do the same): applying an impulse dp along d
+//     is then v += dp/m d, w += dp I^-1 (r x d), three products per body instead of eighteen;
+//   - both bodies' velocities stay in registers across the manifold's rows and are written back once.
+// The products are rounded in another order than the per-row I^-1 (r x (dp d)) they replaced, so the bits
+// of a solve changed with this layout (docs/solver.md, "Sweep order and layout"); rows, projections and the
+// order of the sweep are unchanged. Impulses are copied in after the warm start and out before the residual.
 #include "kernels/parallel.hpp"
 #include "solver/detail/contact_rows.hpp"
 #include "solver/detail/solver_bodies.hpp"
@@ -37,6 +41,9 @@ struct PgsRows {
   Buffer<std::int64_t> contact{"solver.pgs.contact", 0};      // its row in ContactBuffers / ContactRows
   Vec3Buffer n{"solver.pgs.n", 0}, t1{"solver.pgs.t1", 0}, t2{"solver.pgs.t2", 0};
   Vec3Buffer ra_m{"solver.pgs.ra_m", 0}, rb_m{"solver.pgs.rb_m", 0};
+  // Angular response per unit impulse along n, t1, t2: I_a^-1 (r_a x d) in columns 0-2, 3-5, 6-8 (zero for a
+  // body that takes no impulses), the same for b.
+  Kokkos::View<double* [9]> response_a{"solver.pgs.response_a", 0}, response_b{"solver.pgs.response_b", 0};
   Buffer<double> normal_mass_kg{"solver.pgs.normal_mass_kg", 0};
   Buffer<double> tangent_mass_kg{"solver.pgs.tangent_mass_kg", 0};
   Kokkos::View<double* [2]> axis_mass_kg{"solver.pgs.axis_mass_kg", 0};
@@ -50,66 +57,54 @@ struct PgsRows {
   std::int64_t colours() const { return static_cast<std::int64_t>(colour_begin.size()) - 1; }
 };
 
-// Lays out the manifolds of `colouring` (order, then sequential) and copies their rows; O(contacts).
+// Lays out the manifolds of `colouring` (order, then sequential), copies their rows and computes the angular
+// responses from the bodies' world inverse inertia; O(contacts).
 void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const ContactBuffers& contacts,
-                  PgsRows& out);
+                  const SolverBodies& bodies, PgsRows& out);
 // Copies the accumulated impulses between ContactBuffers and the slots (after the warm start, and back).
 void loadPgsImpulses(PgsRows& rows, const ContactBuffers& contacts);
 void storePgsImpulses(const PgsRows& rows, ContactBuffers& contacts);
 
-// Inverse inertia of one body held in registers: (xx, yy, zz, xy, xz, yz) as in SymBuffer.
-struct SymLocal {
-  double s[6];
-  template <class V>
-  static SymLocal load(const V& v, std::int64_t i) {
-    return {{v(i, 0), v(i, 1), v(i, 2), v(i, 3), v(i, 4), v(i, 5)}};
-  }
-  // The same products in the same order as symMul (bit-identical).
-  Eigen::Vector3d operator*(const Eigen::Vector3d& a) const {
-    return {s[0] * a.x() + s[3] * a.y() + s[4] * a.z(), s[3] * a.x() + s[1] * a.y() + s[5] * a.z(),
-            s[4] * a.x() + s[5] * a.y() + s[2] * a.z()};
-  }
-};
-
-// One projected Gauss-Seidel iteration over manifold slot `m` (the contact-ordered VelocityKernel's rows
-// and projections: normal rows, then friction with this iteration's normal impulse).
+// One projected Gauss-Seidel iteration over manifold slot `m`: normal rows, then friction with this
+// iteration's normal impulse (Catto 2005 Sec. 7.2, as Bullet orders them), projected onto the cone mu p_n of
+// this step (the disk for Isotropic, each tangent on its own for Pyramid).
 struct PgsVelocityKernel {
-  Buffer<std::int64_t> ba, bb, first, contact;
+  Buffer<std::int64_t> ba, bb, first;
   Buffer<double> change, scale;
   Vec3Buffer n, t1, t2, ra, rb;
+  Kokkos::View<double* [9]> ka, kb;
   Buffer<double> nmass, tmass;
   Kokkos::View<double* [2]> amass;
   Buffer<double> mu, target, limit, pn, pt1, pt2;
   Vec3Buffer v, w;
   Buffer<double> im;
-  SymBuffer ii;
   Buffer<std::uint8_t> dyn;
   bool pyramid;
 
   PgsVelocityKernel(const PgsRows& r, const SolverBodies& b, bool pyramid_friction)
-      : ba(r.body_a), bb(r.body_b), first(r.first), contact(r.contact), change(r.change_Ns), scale(r.scale_Ns),
-        n(r.n), t1(r.t1), t2(r.t2), ra(r.ra_m), rb(r.rb_m), nmass(r.normal_mass_kg), tmass(r.tangent_mass_kg),
-        amass(r.axis_mass_kg), mu(r.mu), target(r.target_vn_mps), limit(r.limit_Ns), pn(r.pn), pt1(r.pt1),
-        pt2(r.pt2), v(b.v_mps), w(b.w_radps), im(b.inv_mass_perkg), ii(b.inv_inertia_perkgm2), dyn(b.dynamic),
+      : ba(r.body_a), bb(r.body_b), first(r.first), change(r.change_Ns), scale(r.scale_Ns), n(r.n), t1(r.t1),
+        t2(r.t2), ra(r.ra_m), rb(r.rb_m), ka(r.response_a), kb(r.response_b), nmass(r.normal_mass_kg),
+        tmass(r.tangent_mass_kg), amass(r.axis_mass_kg), mu(r.mu), target(r.target_vn_mps), limit(r.limit_Ns),
+        pn(r.pn), pt1(r.pt1), pt2(r.pt2), v(b.v_mps), w(b.w_radps), im(b.inv_mass_perkg), dyn(b.dynamic),
         pyramid(pyramid_friction) {}
+
+  // Column `c` (0: n, 3: t1, 6: t2) of a response row.
+  static Eigen::Vector3d response(const Kokkos::View<double* [9]>& k, std::int64_t i, int c) {
+    return {k(i, c), k(i, c + 1), k(i, c + 2)};
+  }
 
   void operator()(std::int64_t m) const {
     const std::int64_t a = ba(m), b = bb(m);
-    const bool da = dyn(a) != 0, db = dyn(b) != 0;
+    // A body that takes no impulses has zero inverse mass and zero responses: its local copy only ever adds
+    // zeros, and it is not written back (many manifolds of one colour may share it).
     Eigen::Vector3d va = load3(v, a), wa = load3(w, a), vb = load3(v, b), wb = load3(w, b);
     const double ima = im(a), imb = im(b);
-    const SymLocal ia = SymLocal::load(ii, a), ib = SymLocal::load(ii, b);
-    // applyImpulse of both bodies: -p on a, +p on b, static and kinematic bodies untouched.
-    auto apply = [&](const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b, const Eigen::Vector3d& p) {
-      if (da) {
-        const Eigen::Vector3d q = -p;
-        va += ima * q;
-        wa += ia * r_a.cross(q);
-      }
-      if (db) {
-        vb += imb * p;
-        wb += ib * r_b.cross(p);
-      }
+    // Impulse dp along direction d (response column c) on b, -dp on a.
+    auto apply = [&](std::int64_t i, int c, const Eigen::Vector3d& d, double dp) {
+      va -= (ima * dp) * d;
+      wa -= dp * response(ka, i, c);
+      vb += (imb * dp) * d;
+      wb += dp * response(kb, i, c);
     };
     auto vrel = [&](const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) -> Eigen::Vector3d {
       return (vb + wb.cross(r_b)) - (va + wa.cross(r_a));
@@ -117,14 +112,14 @@ struct PgsVelocityKernel {
     double dmax = 0, pmax = 0;
     const std::int64_t begin = first(m), end = first(m + 1);
     for (std::int64_t i = begin; i < end; ++i) {
-      const Eigen::Vector3d u = load3(n, i), r_a = load3(ra, i), r_b = load3(rb, i);
-      const double vn = u.dot(vrel(r_a, r_b));
+      const Eigen::Vector3d u = load3(n, i);
+      const double vn = u.dot(vrel(load3(ra, i), load3(rb, i)));
       const double old = pn(i);
       const double p = std::min(std::max(old + nmass(i) * (target(i) - vn), 0.0), limit(i));
       pn(i) = p;
       dmax = std::max(dmax, std::abs(p - old));
       pmax = std::max(pmax, p);
-      apply(r_a, r_b, (p - old) * u);
+      apply(i, 0, u, p - old);
     }
     for (std::int64_t i = begin; i < end; ++i) {
       const Eigen::Vector3d u1 = load3(t1, i), u2 = load3(t2, i), r_a = load3(ra, i), r_b = load3(rb, i);
@@ -141,30 +136,32 @@ struct PgsVelocityKernel {
           q1 *= radius / mag;
           q2 *= radius / mag;
         }
+        const double d1 = q1 - o1, d2 = q2 - o2;
+        const Eigen::Vector3d p = d1 * u1 + d2 * u2;
+        va -= ima * p;
+        wa -= d1 * response(ka, i, 3) + d2 * response(ka, i, 6);
+        vb += imb * p;
+        wb += d1 * response(kb, i, 3) + d2 * response(kb, i, 6);
+        dmax = std::max(dmax, std::sqrt(d1 * d1 + d2 * d2));   // |dp_t|: impulses far below overflow
       } else {
         // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
         q1 = o1 - amass(i, 0) * v1;
         q1 = std::min(std::max(q1, -radius), radius);
-        apply(r_a, r_b, (q1 - o1) * u1);
+        apply(i, 3, u1, q1 - o1);
         const double v2b = u2.dot(vrel(r_a, r_b));
         q2 = o2 - amass(i, 1) * v2b;
         q2 = std::min(std::max(q2, -radius), radius);
-        apply(r_a, r_b, (q2 - o2) * u2);
-        pt1(i) = q1;
-        pt2(i) = q2;
+        apply(i, 6, u2, q2 - o2);
         dmax = std::max(dmax, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
-        continue;
       }
       pt1(i) = q1;
       pt2(i) = q2;
-      dmax = std::max(dmax, std::hypot(q1 - o1, q2 - o2));
-      apply(r_a, r_b, (q1 - o1) * u1 + (q2 - o2) * u2);
     }
-    if (da) {
+    if (dyn(a)) {
       store3(v, a, va);
       store3(w, a, wa);
     }
-    if (db) {
+    if (dyn(b)) {
       store3(v, b, vb);
       store3(w, b, wb);
     }
