@@ -206,7 +206,7 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
   buildPgsRows(colouring_, rows_, contacts, bodies_, pgs_rows_);
   loadPgsImpulses(pgs_rows_, contacts);
   const PgsVelocityKernel iterate(pgs_rows_, bodies_, pyramid);
-  const auto change = pgs_rows_.change_Ns, scale = pgs_rows_.scale_Ns;
+  const auto change_scale = pgs_rows_.change_scale_Ns;
   const std::int64_t slots = pgs_rows_.slots;
   ConvergenceMonitor monitor;
   stats.converged = !controlled;
@@ -230,7 +230,8 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
           "icetank::solver::change", slots, Pair(0, 0),
           [=](Index b, Index e) {
             Pair p(0, 0);
-            for (Index m = b; m < e; ++m) p = Pair(maxOf(p.x(), change(m)), maxOf(p.y(), scale(m)));
+            for (Index m = b; m < e; ++m)
+              p = Pair(maxOf(p.x(), change_scale(m, 0)), maxOf(p.y(), change_scale(m, 1)));
             return p;
           },
           [](const Pair& p, const Pair& q) { return Pair(maxOf(p.x(), q.x()), maxOf(p.y(), q.y())); });

@@ -14,7 +14,9 @@
 //   - each contact slot carries the angular responses I_a^-1 (r_a x d) and I_b^-1 (r_b x d) of its three
 //     directions d = n, t1, t2 (Bullet's and PhysX's solver rows do the same): applying an impulse dp along d
 //     is then v += dp/m d, w += dp I^-1 (r x d), three products per body instead of eighteen;
-//   - both bodies' velocities stay in registers across the manifold's rows and are written back once.
+//   - both bodies' velocities stay in registers across the manifold's rows and are written back once;
+//   - what one row's update reads is one record (PgsRow columns) of one View, its impulses another: a handful
+//     of base pointers instead of 25 Views, so the kernel neither spills them nor multiplies 15 strides.
 // The products are rounded in another order than the per-row I^-1 (r x (dp d)) they replaced, so the bits
 // of a solve changed with this layout (docs/solver.md, "Sweep order and layout"); rows, projections and the
 // order of the sweep are unchanged. Impulses are copied in after the warm start and out before the residual.
@@ -30,26 +32,25 @@
 
 namespace icetank::solver_detail {
 
+// Columns of a contact slot's record (read-only during the iterations).
+struct PgsRow {
+  static constexpr int kN = 0, kT1 = 3, kT2 = 6;   // normal and tangents (world)
+  static constexpr int kRa = 9, kRb = 12;          // lever arms from the centres of mass [m]
+  static constexpr int kKa = 15, kKb = 24;         // I^-1 (r x d) for d = n, t1, t2 (zero: no impulses)
+  static constexpr int kNormalMass = 33, kTangentMass = 34, kAxisMass = 35;   // [kg]; kAxisMass: 2 columns
+  static constexpr int kMu = 37, kTarget = 38, kLimit = 39;                  // -, [m/s], [N s]
+  static constexpr int kWidth = 40;
+};
+
 struct PgsRows {
-  // Per manifold slot, in sweep order.
-  Buffer<std::int64_t> body_a{"solver.pgs.body_a", 0};        // solver body indices (copies remapped)
-  Buffer<std::int64_t> body_b{"solver.pgs.body_b", 0};
-  Buffer<std::int64_t> first{"solver.pgs.first", 1};          // slots+1 entries: first contact slot
-  Buffer<double> change_Ns{"solver.pgs.change_Ns", 0};        // largest |dp| of the last sweep [N s]
-  Buffer<double> scale_Ns{"solver.pgs.scale_Ns", 0};          // largest p_n after the last sweep [N s]
+  // Per manifold slot, in sweep order: solver bodies a, b (copies remapped) and the first contact slot
+  // (slots+1 rows; the last holds only the end).
+  Kokkos::View<std::int64_t* [3]> manifold{"solver.pgs.manifold", 1};
+  Kokkos::View<double* [2]> change_scale_Ns{"solver.pgs.change_scale_Ns", 0};   // largest |dp|, largest p_n
   // Per contact slot.
-  Buffer<std::int64_t> contact{"solver.pgs.contact", 0};      // its row in ContactBuffers / ContactRows
-  Vec3Buffer n{"solver.pgs.n", 0}, t1{"solver.pgs.t1", 0}, t2{"solver.pgs.t2", 0};
-  Vec3Buffer ra_m{"solver.pgs.ra_m", 0}, rb_m{"solver.pgs.rb_m", 0};
-  // Angular response per unit impulse along n, t1, t2: I_a^-1 (r_a x d) in columns 0-2, 3-5, 6-8 (zero for a
-  // body that takes no impulses), the same for b.
-  Kokkos::View<double* [9]> response_a{"solver.pgs.response_a", 0}, response_b{"solver.pgs.response_b", 0};
-  Buffer<double> normal_mass_kg{"solver.pgs.normal_mass_kg", 0};
-  Buffer<double> tangent_mass_kg{"solver.pgs.tangent_mass_kg", 0};
-  Kokkos::View<double* [2]> axis_mass_kg{"solver.pgs.axis_mass_kg", 0};
-  Buffer<double> mu{"solver.pgs.mu", 0}, target_vn_mps{"solver.pgs.target_vn_mps", 0};
-  Buffer<double> limit_Ns{"solver.pgs.limit_Ns", 0};
-  Buffer<double> pn{"solver.pgs.pn", 0}, pt1{"solver.pgs.pt1", 0}, pt2{"solver.pgs.pt2", 0};   // impulses [N s]
+  Buffer<std::int64_t> contact{"solver.pgs.contact", 0};                       // its row in ContactBuffers
+  Kokkos::View<double* [PgsRow::kWidth]> row{"solver.pgs.row", 0};              // PgsRow columns
+  Kokkos::View<double* [3]> impulse_Ns{"solver.pgs.impulse_Ns", 0};            // p_n, p_t1, p_t2
 
   std::int64_t slots = 0;                  // manifold slots: coloured, then sequential
   std::int64_t contacts = 0;               // contact slots
@@ -69,68 +70,65 @@ void storePgsImpulses(const PgsRows& rows, ContactBuffers& contacts);
 // iteration's normal impulse (Catto 2005 Sec. 7.2, as Bullet orders them), projected onto the cone mu p_n of
 // this step (the disk for Isotropic, each tangent on its own for Pyramid).
 struct PgsVelocityKernel {
-  Buffer<std::int64_t> ba, bb, first;
-  Buffer<double> change, scale;
-  Vec3Buffer n, t1, t2, ra, rb;
-  Kokkos::View<double* [9]> ka, kb;
-  Buffer<double> nmass, tmass;
-  Kokkos::View<double* [2]> amass;
-  Buffer<double> mu, target, limit, pn, pt1, pt2;
+  Kokkos::View<std::int64_t* [3]> manifold;
+  Kokkos::View<double* [2]> change_scale;
+  Kokkos::View<double* [PgsRow::kWidth]> row;
+  Kokkos::View<double* [3]> impulse;
   Vec3Buffer v, w;
   Buffer<double> im;
   Buffer<std::uint8_t> dyn;
   bool pyramid;
 
   PgsVelocityKernel(const PgsRows& r, const SolverBodies& b, bool pyramid_friction)
-      : ba(r.body_a), bb(r.body_b), first(r.first), change(r.change_Ns), scale(r.scale_Ns), n(r.n), t1(r.t1),
-        t2(r.t2), ra(r.ra_m), rb(r.rb_m), ka(r.response_a), kb(r.response_b), nmass(r.normal_mass_kg),
-        tmass(r.tangent_mass_kg), amass(r.axis_mass_kg), mu(r.mu), target(r.target_vn_mps), limit(r.limit_Ns),
-        pn(r.pn), pt1(r.pt1), pt2(r.pt2), v(b.v_mps), w(b.w_radps), im(b.inv_mass_perkg), dyn(b.dynamic),
-        pyramid(pyramid_friction) {}
+      : manifold(r.manifold), change_scale(r.change_scale_Ns), row(r.row), impulse(r.impulse_Ns), v(b.v_mps),
+        w(b.w_radps), im(b.inv_mass_perkg), dyn(b.dynamic), pyramid(pyramid_friction) {}
 
-  // Column `c` (0: n, 3: t1, 6: t2) of a response row.
-  static Eigen::Vector3d response(const Kokkos::View<double* [9]>& k, std::int64_t i, int c) {
-    return {k(i, c), k(i, c + 1), k(i, c + 2)};
-  }
+  static Eigen::Vector3d at(const double* r, int c) { return {r[c], r[c + 1], r[c + 2]}; }
 
   void operator()(std::int64_t m) const {
-    const std::int64_t a = ba(m), b = bb(m);
+    using R = PgsRow;
+    const std::int64_t a = manifold(m, 0), b = manifold(m, 1);
     // A body that takes no impulses has zero inverse mass and zero responses: its local copy only ever adds
     // zeros, and it is not written back (many manifolds of one colour may share it).
     Eigen::Vector3d va = load3(v, a), wa = load3(w, a), vb = load3(v, b), wb = load3(w, b);
     const double ima = im(a), imb = im(b);
     // Impulse dp along direction d (response column c) on b, -dp on a.
-    auto apply = [&](std::int64_t i, int c, const Eigen::Vector3d& d, double dp) {
+    auto apply = [&](const double* r, int c, const Eigen::Vector3d& d, double dp) {
       va -= (ima * dp) * d;
-      wa -= dp * response(ka, i, c);
+      wa -= dp * at(r, R::kKa + c);
       vb += (imb * dp) * d;
-      wb += dp * response(kb, i, c);
+      wb += dp * at(r, R::kKb + c);
     };
     auto vrel = [&](const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) -> Eigen::Vector3d {
       return (vb + wb.cross(r_b)) - (va + wa.cross(r_a));
     };
     double dmax = 0, pmax = 0;
-    const std::int64_t begin = first(m), end = first(m + 1);
+    const std::int64_t begin = manifold(m, 2), end = manifold(m + 1, 2);
+    // LayoutRight: the columns of one slot are contiguous.
     for (std::int64_t i = begin; i < end; ++i) {
-      const Eigen::Vector3d u = load3(n, i);
-      const double vn = u.dot(vrel(load3(ra, i), load3(rb, i)));
-      const double old = pn(i);
-      const double p = std::min(std::max(old + nmass(i) * (target(i) - vn), 0.0), limit(i));
-      pn(i) = p;
+      const double* r = &row(i, 0);
+      double* p_i = &impulse(i, 0);
+      const Eigen::Vector3d u = at(r, R::kN);
+      const double vn = u.dot(vrel(at(r, R::kRa), at(r, R::kRb)));
+      const double old = p_i[0];
+      const double p = std::min(std::max(old + r[R::kNormalMass] * (r[R::kTarget] - vn), 0.0), r[R::kLimit]);
+      p_i[0] = p;
       dmax = std::max(dmax, std::abs(p - old));
       pmax = std::max(pmax, p);
-      apply(i, 0, u, p - old);
+      apply(r, 0, u, p - old);
     }
     for (std::int64_t i = begin; i < end; ++i) {
-      const Eigen::Vector3d u1 = load3(t1, i), u2 = load3(t2, i), r_a = load3(ra, i), r_b = load3(rb, i);
+      const double* r = &row(i, 0);
+      double* p_i = &impulse(i, 0);
+      const Eigen::Vector3d u1 = at(r, R::kT1), u2 = at(r, R::kT2), r_a = at(r, R::kRa), r_b = at(r, R::kRb);
       const Eigen::Vector3d vr = vrel(r_a, r_b);
       const double v1 = u1.dot(vr), v2 = u2.dot(vr);
-      const double o1 = pt1(i), o2 = pt2(i);
-      const double radius = mu(i) * pn(i);
+      const double o1 = p_i[1], o2 = p_i[2];
+      const double radius = r[R::kMu] * p_i[0];
       double q1, q2;
       if (!pyramid) {
-        q1 = o1 - tmass(i) * v1;
-        q2 = o2 - tmass(i) * v2;
+        q1 = o1 - r[R::kTangentMass] * v1;
+        q2 = o2 - r[R::kTangentMass] * v2;
         const double mag = std::sqrt(q1 * q1 + q2 * q2);
         if (mag > radius) {
           q1 *= radius / mag;
@@ -139,23 +137,23 @@ struct PgsVelocityKernel {
         const double d1 = q1 - o1, d2 = q2 - o2;
         const Eigen::Vector3d p = d1 * u1 + d2 * u2;
         va -= ima * p;
-        wa -= d1 * response(ka, i, 3) + d2 * response(ka, i, 6);
+        wa -= d1 * at(r, R::kKa + 3) + d2 * at(r, R::kKa + 6);
         vb += imb * p;
-        wb += d1 * response(kb, i, 3) + d2 * response(kb, i, 6);
+        wb += d1 * at(r, R::kKb + 3) + d2 * at(r, R::kKb + 6);
         dmax = std::max(dmax, std::sqrt(d1 * d1 + d2 * d2));   // |dp_t|: impulses far below overflow
       } else {
         // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
-        q1 = o1 - amass(i, 0) * v1;
+        q1 = o1 - r[R::kAxisMass] * v1;
         q1 = std::min(std::max(q1, -radius), radius);
-        apply(i, 3, u1, q1 - o1);
+        apply(r, 3, u1, q1 - o1);
         const double v2b = u2.dot(vrel(r_a, r_b));
-        q2 = o2 - amass(i, 1) * v2b;
+        q2 = o2 - r[R::kAxisMass + 1] * v2b;
         q2 = std::min(std::max(q2, -radius), radius);
-        apply(i, 6, u2, q2 - o2);
+        apply(r, 6, u2, q2 - o2);
         dmax = std::max(dmax, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
       }
-      pt1(i) = q1;
-      pt2(i) = q2;
+      p_i[1] = q1;
+      p_i[2] = q2;
     }
     if (dyn(a)) {
       store3(v, a, va);
@@ -165,8 +163,8 @@ struct PgsVelocityKernel {
       store3(v, b, vb);
       store3(w, b, wb);
     }
-    change(m) = dmax;
-    scale(m) = pmax;
+    change_scale(m, 0) = dmax;
+    change_scale(m, 1) = pmax;
   }
 };
 
