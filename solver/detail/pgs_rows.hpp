@@ -168,15 +168,24 @@ struct PgsVelocityKernel {
   }
 };
 
+// Manifold slots per task of a colour. parallelFor runs ranges of up to 256 items inline (right for kernels of
+// a few ns per item); one PGS manifold update costs ~0.3 us, so a colour of 100-256 manifolds (the later
+// colours of a jammed field of 10^3 floes) is 30-80 us of work that one thread did alone: 23 % of the sweep's
+// instructions in the 1717-floe jammed benchmark ran outside the parallel part (perf/RESULTS.md 12.1).
+inline constexpr Index kColourBlock = 32;
+
 // One sweep of `kernel(slot)`: each colour's slot range in parallel, in colour order, then the sequential
-// slots in order (the schedule of contact_solver.hpp; a colour's manifolds share no counting body).
+// slots in order (the schedule of contact_solver.hpp; a colour's manifolds share no counting body, so the
+// blocks may run in any order and on any thread with the same result).
 template <class Kernel>
 void sweepPgsRows(const PgsRows& rows, const Kernel& kernel) {
   const std::int64_t colours = rows.colours();
   for (std::int64_t c = 0; c < colours; ++c) {
     const std::int64_t begin = rows.colour_begin[static_cast<std::size_t>(c)];
     const std::int64_t count = rows.colour_begin[static_cast<std::size_t>(c) + 1] - begin;
-    parallelFor("icetank::solver::colour", count, [&](Index k) { kernel(begin + k); });
+    parallelForBlocks("icetank::solver::colour", count, kColourBlock, [&](Index b, Index e) {
+      for (Index k = b; k < e; ++k) kernel(begin + k);
+    });
   }
   for (std::int64_t m = rows.colour_begin[static_cast<std::size_t>(colours)]; m < rows.slots; ++m) kernel(m);
 }

@@ -25,11 +25,15 @@ struct Golden {
   const char* covers;
 };
 // Recorded at the commit "Golden states" (Release, GCC 12, Debian 12), = `icetank run NAME --steps N`.
+// default and level_icebreaker re-recorded for issue 20: the PGS rows carry precomputed angular responses
+// I^-1 (r x d) (solver/detail/pgs_rows.hpp, docs/solver.md "Sweep order and row layout"), which round
+// differently; same fracture counts. dp_fullscale (no contact in its first 300 steps) and moored_cone kept
+// their hashes.
 constexpr Golden kGolden[] = {
-    {"default", 600, 0xdfeae380a486baa7ull, "towing, managed ice, 6 fractures"},
+    {"default", 600, 0x309cd761323467efull, "towing, managed ice, 6 fractures"},
     {"dp_fullscale", 300, 0x28005b4ccf16f373ull, "DP controller, drifting turning current"},
     {"moored_cone", 300, 0xd66367e408cf82f5ull, "mooring spread, cone"},
-    {"level_icebreaker", 500, 0x3c566054b7c876edull, "level ice, bending, 13 fractures"},
+    {"level_icebreaker", 500, 0x7431cc2899901c1cull, "level ice, bending, 13 fractures"},
 };
 }  // namespace
 
