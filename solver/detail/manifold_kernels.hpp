@@ -1,8 +1,8 @@
 #pragma once
-// The per-manifold work of the projected Gauss-Seidel sweep (Metrikin Sec. 5.4; Catto 2005 Sec. 7.2):
-// warm start, one velocity iteration (normal rows, then friction with the final normal impulse of the
-// iteration, as Bullet's sequential impulse solver orders them), the split-impulse iteration (Sec. 5.6) and
-// the complementarity residual. Plain functors over views: a colour's manifolds touch disjoint dynamic
+// The per-manifold work of the projected Gauss-Seidel sweep over the contact-ordered rows (Metrikin Sec. 5.4;
+// Catto 2005 Sec. 7.2): warm start, the split-impulse iteration (Sec. 5.6) and the complementarity residual.
+// The velocity iterations themselves, which run hundreds of times per step, read rows laid out in sweep
+// order (solver/detail/pgs_rows.hpp). Plain functors over views: a colour's manifolds touch disjoint dynamic
 // bodies, so parallelFor over them writes each body from one manifold only.
 #include "solver/detail/contact_rows.hpp"
 
@@ -78,64 +78,6 @@ struct WarmStartKernel {
       s.pt2(i) = q2;
       s.apply(a, b, i, p * load3(s.n, i) + q1 * load3(s.t1, i) + q2 * load3(s.t2, i));
     }
-  }
-};
-
-// One projected Gauss-Seidel iteration over a manifold. Friction: the tangential impulse is projected onto
-// the cone mu p_n of this step (mu_s or mu_k, see sticks() in contact_rows.hpp): the disk for Isotropic,
-// each tangent on its own for Pyramid.
-struct VelocityKernel {
-  SweepViews s;
-  bool pyramid;
-  void operator()(std::int64_t m) const {
-    const std::int64_t a = s.ba(m), b = s.bb(m);
-    double change = 0, scale = 0;
-    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
-      const Eigen::Vector3d n = load3(s.n, i);
-      const double vn = n.dot(s.vrel(a, b, i));
-      const double old = s.pn(i);
-      const double p = std::min(std::max(old + s.nmass(i) * (s.target(i) - vn), 0.0), s.limit(i));
-      s.pn(i) = p;
-      change = std::max(change, std::abs(p - old));
-      scale = std::max(scale, p);
-      s.apply(a, b, i, (p - old) * n);
-    }
-    for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
-      const Eigen::Vector3d u1 = load3(s.t1, i), u2 = load3(s.t2, i);
-      const Eigen::Vector3d vr = s.vrel(a, b, i);
-      const double v1 = u1.dot(vr), v2 = u2.dot(vr);
-      const double o1 = s.pt1(i), o2 = s.pt2(i);
-      const double radius = s.mu(i) * s.pn(i);
-      double q1, q2;
-      if (!pyramid) {
-        q1 = o1 - s.tmass(i) * v1;
-        q2 = o2 - s.tmass(i) * v2;
-        const double mag = std::sqrt(q1 * q1 + q2 * q2);
-        if (mag > radius) {
-          q1 *= radius / mag;
-          q2 *= radius / mag;
-        }
-      } else {
-        // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
-        q1 = o1 - s.amass(i, 0) * v1;
-        q1 = std::min(std::max(q1, -radius), radius);
-        s.apply(a, b, i, (q1 - o1) * u1);
-        const double v2b = u2.dot(s.vrel(a, b, i));
-        q2 = o2 - s.amass(i, 1) * v2b;
-        q2 = std::min(std::max(q2, -radius), radius);
-        s.apply(a, b, i, (q2 - o2) * u2);
-        s.pt1(i) = q1;
-        s.pt2(i) = q2;
-        change = std::max(change, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
-        continue;
-      }
-      s.pt1(i) = q1;
-      s.pt2(i) = q2;
-      change = std::max(change, std::hypot(q1 - o1, q2 - o2));
-      s.apply(a, b, i, (q1 - o1) * u1 + (q2 - o2) * u2);
-    }
-    s.change(m) = change;
-    s.scale(m) = scale;
   }
 };
 

@@ -170,8 +170,9 @@ struct PgsVelocityKernel {
 
 // Manifold slots per task of a colour. parallelFor runs ranges of up to 256 items inline (right for kernels of
 // a few ns per item); one PGS manifold update costs ~0.3 us, so a colour of 100-256 manifolds (the later
-// colours of a jammed field of 10^3 floes) is 30-80 us of work that one thread did alone: 23 % of the sweep's
-// instructions in the 1717-floe jammed benchmark ran outside the parallel part (perf/RESULTS.md 12.1).
+// colours of a jammed field of 10^3 floes) is 30-80 us of work that one thread did alone. In the 1717-floe
+// jammed benchmark 23.5 % of the sweep's instructions ran outside TBB's parallel part with the cutoff, 12.5 %
+// (the sequential vessel part, mostly) in blocks of 32 (perf/RESULTS.md 12.1).
 inline constexpr Index kColourBlock = 32;
 
 // One sweep of `kernel(slot)`: each colour's slot range in parallel, in colour order, then the sequential
