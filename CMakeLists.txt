@@ -17,6 +17,9 @@ option(ICETANK_DETERMINISTIC "Bit-identical results at any thread count (-ffp-co
 option(ICETANK_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(ICETANK_BUILD_PERF "Build the benchmarks in perf/" ON)
 option(ICETANK_WERROR "Treat warnings as errors" OFF)
+# ICETANK_ASSERT and the World validation pass after every stage (kernels/assert.hpp), as in a Debug build but
+# at any optimisation level; tools/sanitize.sh turns it on, so CI runs the Catch2 suites validated once.
+option(ICETANK_VALIDATE "Kernel assertions and the per-stage World validation pass in any build type" OFF)
 
 include(cmake/IcetankDependencies.cmake)
 include(cmake/IcetankWarnings.cmake)
@@ -33,6 +36,10 @@ if(ICETANK_DETERMINISTIC)
   # Fused multiply-add contraction would differ between vectorised and scalar loop tails.
   target_compile_options(icetank_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
   target_compile_definitions(icetank_options INTERFACE ICETANK_DETERMINISTIC=1)
+endif()
+
+if(ICETANK_VALIDATE)
+  target_compile_definitions(icetank_options INTERFACE ICETANK_VALIDATE=1)
 endif()
 
 configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/icetank_build_info.hpp @ONLY)

@@ -9,6 +9,7 @@ add_library(icetank_kernels STATIC
   world/floes.cpp
   world/rigid_body.cpp
   world/world_state.cpp
+  world/world_validation.cpp
   types/input_error.cpp
 )
 target_link_libraries(icetank_kernels

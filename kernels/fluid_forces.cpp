@@ -1,5 +1,6 @@
 #include "kernels/fluid_forces.hpp"
 
+#include "kernels/assert.hpp"
 #include "kernels/buffer.hpp"
 #include "kernels/detail/floating_prism.hpp"
 #include "kernels/detail/submerged_faces.hpp"
@@ -7,8 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace icetank {
 
@@ -256,26 +255,18 @@ FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const E
 void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials,
                               double implicit_drag_dt_s, PrismFluidPath path) {
   const Index n = floes.size();
+  // Every floe's material indexes `materials`: set-up and fracture give only existing indices, and a
+  // checkpoint naming another is refused on load (kernels/world/world_state.cpp), so this is an invariant,
+  // asserted in the kernel (kernels/assert.hpp) rather than re-checked by a pass of its own every step.
   const auto material = floes.material;
   const std::size_t n_materials = materials.size();
-  const Index bad = parallelReduceOrdered<Index>(
-      "icetank::fluid::check_materials", n, 0,
-      [&](Index begin, Index end) {
-        Index c = 0;
-        for (Index i = begin; i < end; ++i) c += material(i) >= n_materials ? 1 : 0;
-        return c;
-      },
-      [](Index a, Index b) { return a + b; });
-  if (bad > 0)
-    throw std::invalid_argument("applyFloeGravityAndFluid: " + std::to_string(bad) + " floes name a material index >= " +
-                                std::to_string(n_materials) + " (World::ice_materials)");
-
   const FloeFluidViews views(floes);
   const auto pos = floes.position_m;
   const auto radius = floes.bounding_radius_m, mass = floes.mass_kg;
   const auto force = floes.force_N, torque = floes.torque_Nm;
   const Environment e = env;
   parallelFor("icetank::fluid::floes", n, [=](Index i) {
+    ICETANK_ASSERT(material(i) < n_materials, "a floe's material indexes World::ice_materials");
     Eigen::Vector3d f = mass(i) * e.gravity_mps2;
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
     if (pos(i, 2) - radius(i) < 0.0) {   // else entirely above the water: gravity only

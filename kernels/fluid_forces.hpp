@@ -95,7 +95,8 @@ FluidLoad computeFloeFluidLoad(const FloeBuffers& floes, std::int64_t i, const E
                                 double implicit_drag_dt_s = 0);
 
 // Parallel kernel "icetank::fluid::floes": ADDS gravity m g and the fluid load of every floe to force_N and
-// torque_Nm. `materials` must hold every floe's material index (checked; std::invalid_argument otherwise);
+// torque_Nm. `materials` must hold every floe's material index (a precondition: ICETANK_ASSERT, and the World
+// validation pass, kernels/world/world_validation.hpp);
 // the mass comes from the floe buffers, which derived it from the floe's density on append.
 // implicit_drag_dt_s: the step for the linearly implicit drag (0: explicit, as the paper).
 void applyFloeGravityAndFluid(FloeBuffers& floes, const Environment& env, const std::vector<IceMaterial>& materials,

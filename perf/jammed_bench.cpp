@@ -107,7 +107,7 @@ void writeJammedFloes(const World& w, const std::string& path) {
 
 struct Timed {
   double ms_per_step = 0;
-  std::array<double, 8> stage_ms{};
+  StageTimes stage_ms{};
   double manifolds = 0, contacts = 0, iterations = 0;
   std::vector<double> residual;
   std::int64_t capped = 0, floes = 0;
@@ -136,7 +136,7 @@ Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t s
   if (callgrind) CALLGRIND_TOGGLE_COLLECT;
   const double k = static_cast<double>(steps);
   t.ms_per_step = 1e3 * wall / k;
-  for (std::size_t s = 0; s < 8; ++s) t.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / k;
+  for (std::size_t s = 0; s < kStageCount; ++s) t.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / k;
   t.manifolds /= k;
   t.contacts /= k;
   t.iterations /= k;
@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
                 static_cast<long long>(t.floes), threads, static_cast<long long>(steps), t.manifolds,
                 t.manifolds / static_cast<double>(t.floes), t.contacts, t.iterations, percentile(t.residual, 50),
                 percentile(t.residual, 95), static_cast<long long>(t.capped), t.ms_per_step,
-                1e6 * t.stage_ms[4] / std::max(1.0, t.manifolds * t.iterations), static_cast<unsigned long long>(t.hash));
+                1e6 * t.stage_ms[kStageSolve] / std::max(1.0, t.manifolds * t.iterations), static_cast<unsigned long long>(t.hash));
   }
   for (std::size_t s = 0; s < kStageNames.size(); ++s) {
     std::printf("jammed_stage stage=%s", kStageNames[s]);

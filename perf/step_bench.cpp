@@ -20,7 +20,7 @@ using namespace icetank;
 namespace {
 struct RunResult {
   double ms_per_step = 0;
-  std::array<double, 8> stage_ms{};
+  StageTimes stage_ms{};
   std::uint64_t hash = 0;
   std::int64_t floes = 0, contacts = 0;
   double bytes_per_floe = 0;
@@ -38,7 +38,7 @@ RunResult runOnce(const Scenario& sc, std::int64_t warmup, std::int64_t steps) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RunResult r;
   r.ms_per_step = 1e3 * wall / static_cast<double>(steps);
-  for (std::size_t s = 0; s < 8; ++s) r.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / static_cast<double>(steps);
+  for (std::size_t s = 0; s < kStageCount; ++s) r.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / static_cast<double>(steps);
   r.hash = sim.stateHash();
   r.floes = sim.world().floes.size();
   r.contacts = sim.lastRecord().contacts;
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const RunResult par = runOnce(sc, warmup, steps);
   for (const auto* r : {&base, &par}) {
     const int t = r == &base ? 1 : threads;
-    for (std::size_t s = 0; s < 8; ++s)
+    for (std::size_t s = 0; s < kStageCount; ++s)
       std::printf("stage=%s floes=%lld contacts=%lld threads=%d ms_per_step=%.4f\n", kStageNames[s],
                   static_cast<long long>(r->floes), static_cast<long long>(r->contacts), t, r->stage_ms[s]);
     std::printf("stage=step floes=%lld contacts=%lld threads=%d ms_per_step=%.4f floes_steps_per_s=%.4g "

@@ -6,12 +6,14 @@
 #include "fracture/fracture.hpp"
 #include "fracture/sheet_loads.hpp"
 #include "io/result_writer.hpp"
+#include "kernels/assert.hpp"
 #include "kernels/external_loads.hpp"
 #include "kernels/integrate.hpp"
 #include "kernels/math/fnv_hash.hpp"
 #include "kernels/math/orientation.hpp"
 #include "kernels/parallel.hpp"
 #include "kernels/runtime.hpp"
+#include "kernels/world/world_validation.hpp"
 #include "scenarios/reference_speed.hpp"
 #include "scenarios/simulation_checkpoint.hpp"
 #include "scenarios/simulation_stages.hpp"
@@ -36,7 +38,11 @@ namespace icetank {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-enum Stage { kLoads = 0, kBroad, kNarrow, kCrushing, kSolve, kIntegrate, kFracture, kOutput };
+// The World validation pass after a stage, in validation builds only (kernels/assert.hpp); outside the timed
+// span of the next stage, so stage timings stay those of the stage.
+void validateAfter(const World& w, StageId stage) {
+  if constexpr (kValidationBuild) validateWorld(w, kStageNames[stage]);
+}
 }  // namespace
 
 
@@ -180,7 +186,7 @@ void Simulation::step() {
   World& w = s.world;
   const double dt = scenario_.simulation.time_step_s;
   auto t0 = Clock::now();
-  std::array<double, 8> stage{};
+  StageTimes stage{};
 
   // 1. External loads and velocity integration (Sec. 5.3, 5.6).
   applyExternalLoads(dt);
@@ -193,18 +199,21 @@ void Simulation::step() {
     s.towed_distance_m += c.velocity_mps.norm() * dt;
   }
   integrateVelocities(w, dt);
+  stage[kStageExternalLoads] = seconds(t0, Clock::now());
+  validateAfter(w, kStageExternalLoads);
   auto t1 = Clock::now();
-  stage[kLoads] = seconds(t0, t1);
 
   // 2. Collision detection (Sec. 5.1).
   w.floes.updateAabbs();
   for (RigidBody& b : w.bodies) b.updateAabb();
   s.broad.findPairs(w, s.pairs);
+  stage[kStageBroadPhase] = seconds(t1, Clock::now());
+  validateAfter(w, kStageBroadPhase);
   auto t2 = Clock::now();
-  stage[kBroad] = seconds(t1, t2);
   s.narrow.computeContacts(w, s.pairs, s.contacts, &s.cache);
+  stage[kStageNarrowPhase] = seconds(t2, Clock::now());
+  validateAfter(w, kStageNarrowPhase);
   auto t3 = Clock::now();
-  stage[kNarrow] = seconds(t2, t3);
 
   // 3. Ice crushing constraint (Sec. 5.2).
   s.patches.clear();
@@ -212,13 +221,15 @@ void Simulation::step() {
     s.crushing->apply(w, s.contacts, s.patches, scenario_.scene.ice, dt, scenario_.simulation.seed, w.step);
   // Pieces that the hull presses on the level ice load it like the hull (fracture/sheet_loads.hpp).
   if (s.crushing) addSheetLoadPatches(w, s.contacts, s.patches, s.fracture_settings, dt);
+  stage[kStageCrushing] = seconds(t3, Clock::now());
+  validateAfter(w, kStageCrushing);
   auto t4 = Clock::now();
-  stage[kCrushing] = seconds(t3, t4);
 
   // 4. Multibody solve (Sec. 5.4).
   const SolverStats stats = s.solver.solveVelocities(w, s.contacts, s.joints, s.solver_settings, dt);
+  stage[kStageSolve] = seconds(t4, Clock::now());
+  validateAfter(w, kStageSolve);
   auto t5 = Clock::now();
-  stage[kSolve] = seconds(t4, t5);
 
   // 5. Position update and split-impulse correction (Sec. 5.6).
   integratePositions(w, dt);
@@ -226,8 +237,9 @@ void Simulation::step() {
   s.cache.store(w, s.contacts);
   w.time_s += dt;
   w.step += 1;
+  stage[kStageIntegrate] = seconds(t5, Clock::now());
+  validateAfter(w, kStageIntegrate);
   auto t6 = Clock::now();
-  stage[kIntegrate] = seconds(t5, t6);
 
   // Loads of this step for the output, before fracture renumbers floes.
   record_.time_s = w.time_s;
@@ -257,8 +269,9 @@ void Simulation::step() {
     events_.insert(events_.end(), fr.events.begin(), fr.events.end());
   }
   record_.floes = w.floes.size();
+  stage[kStageFracture] = seconds(t6, Clock::now());
+  validateAfter(w, kStageFracture);
   auto t7 = Clock::now();
-  stage[kFracture] = seconds(t6, t7);
 
   record_.kinetic_energy_J = kineticEnergy(w);
   checkDivergence();
@@ -268,15 +281,15 @@ void Simulation::step() {
     // A step's output time is known only after its row is written: each row carries the previous step's
     // (row 1 holds 0), so /timings/output_s sums to the run's output time less the last step's.
     record_.stage_time_s = stage;
-    record_.stage_time_s[kOutput] = s.last_output_s;
+    record_.stage_time_s[kStageOutput] = s.last_output_s;
     s.writer->writeStep(record_);
     if (s.writer->snapshotDue(w.step)) s.writer->writeSnapshot(w);
   }
   auto t8 = Clock::now();
-  stage[kOutput] = seconds(t7, t8);
-  s.last_output_s = stage[kOutput];
+  stage[kStageOutput] = seconds(t7, t8);
+  s.last_output_s = stage[kStageOutput];
   record_.stage_time_s = stage;
-  for (int k = 0; k < 8; ++k) stage_total_s_[static_cast<std::size_t>(k)] += stage[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < kStageCount; ++k) stage_total_s_[k] += stage[k];
 }
 
 void Simulation::recordVesselChannels() {

@@ -88,8 +88,8 @@ class Simulation {
   const std::vector<FractureEvent>& fractureEvents() const { return events_; }
   std::int64_t stepsTotal() const { return steps_total_; }
   std::int64_t stepsDone() const;
-  // Accumulated wall time per stage [s] (kStageNames order) and in total.
-  const std::array<double, 8>& stageTimes() const { return stage_total_s_; }
+  // Accumulated wall time per stage [s], indexed by StageId (kernels/types/stages.hpp).
+  const StageTimes& stageTimes() const { return stage_total_s_; }
   // FNV-1a hash of the floe and vessel state bits: equal runs give equal hashes.
   std::uint64_t stateHash() const;
   // Steps whose contact solve stopped at <solver_max_iterations> before meeting <solver_tolerance>.
@@ -118,7 +118,7 @@ class Simulation {
   std::int64_t steps_total_ = 0;
   std::int64_t solver_capped_steps_ = 0;
   std::int64_t last_manifolds_ = 0;
-  std::array<double, 8> stage_total_s_{};
+  StageTimes stage_total_s_{};
   double speed_limit_mps_ = 50;
   bool finished_ = false;
   std::string output_directory_;              // where the files (and checkpoints) go

@@ -1,25 +1,28 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer: builds the Catch2 suites with clang into ./build-asan
 # (RelWithDebInfo at -O1, every icetank target instrumented, undefined behaviour fatal) and runs them through
-# CTest. The same build holds the libFuzzer targets (ICETANK_FUZZ=ON), so tools/fuzz.sh can reuse it:
+# CTest. It is also CI's validation build (ICETANK_VALIDATE=ON, kernels/assert.hpp): ICETANK_ASSERT is on and
+# the World is validated after every stage of every step the suites run, at no extra build. The same build
+# holds the libFuzzer targets (ICETANK_FUZZ=ON), so tools/fuzz.sh can reuse it:
 #   ICETANK_FUZZ_BUILD_DIR=build-asan tools/fuzz.sh 30
 # Arguments go to ctest. Zero reports are required: any report aborts its test, which fails.
 # Suites: ICETANK_ASAN_SUITES (blank-separated names, or "all"); the default is the set CI affords within its
 # 30-minute budget on 2 cores: every reader and writer of files (io), the input validation and set-up of
-# scenarios, the geometry kernels they call, the hull load split and Riska of issue 14 (docs/fuzzing.md lists
-# it and why).
+# scenarios, the geometry kernels they call, the hull load split and Riska of issue 14, the World validation
+# pass inside the step (docs/fuzzing.md lists it and why).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/install-deps.sh"
 build="${ICETANK_ASAN_BUILD_DIR:-$root/build-asan}"
 jobs="${ICETANK_BUILD_JOBS:-$(nproc)}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DICETANK_FUZZ=ON -DICETANK_BUILD_PERF=OFF >/dev/null
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DICETANK_FUZZ=ON -DICETANK_BUILD_PERF=OFF \
+  -DICETANK_VALIDATE=ON >/dev/null
 # The suites only (the shell-driven tests need the full command line and Chromium; the normal build runs them).
 default_suites="test_floe_file test_obj_mesh test_csv test_hdf5 test_render test_scenario_reader
   test_strict_numbers test_input_file test_icefield_validation test_floe_list_validation test_check_matches_run
   test_sweep_plan test_hulls test_icefield_geometry test_mass_properties test_kernels
-  test_hull_load_split test_riska_resistance test_froude_scaling"
+  test_hull_load_split test_riska_resistance test_froude_scaling test_world_validation_step"
 suites_spec="${ICETANK_ASAN_SUITES:-$default_suites}"
 if [ "$suites_spec" = all ]; then
   mapfile -t suites < <(grep -ho 'icetank_add_test_suite([a-z_0-9]*' "$root"/tests/*/CMakeLists.txt | sed 's/.*(//')

@@ -2,9 +2,10 @@
 // Plain types (kernels/types: every stage may include them; io/ writes them out). One time step's output
 // channels (Metrikin Sec. 6.1) and counters, as the simulation hands them to the writers (CSV, HDF5) and the
 // console. All vectors in the world frame.
+#include "kernels/types/stages.hpp"
+
 #include <Eigen/Core>
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -52,12 +53,9 @@ struct StepRecord {
   double solver_error = 0;           // estimated impulse error / largest impulse after the solve (error control)
   bool solver_converged = true;      // the tolerance was met within the iteration cap
   double kinetic_energy_J = 0;       // of all dynamic bodies
-  // Stage timings of this step [s], in the order of kStageNames.
-  std::array<double, 8> stage_time_s{};
+  // Stage timings of this step [s], indexed by StageId (kernels/types/stages.hpp).
+  StageTimes stage_time_s{};
 };
-
-inline constexpr std::array<const char*, 8> kStageNames = {
-    "external_loads", "broad_phase", "narrow_phase", "crushing", "solve", "integrate", "fracture", "output"};
 
 // The vessel's contacts of one step (issue 17, item 2), written with a snapshot: the paper's viewer shows
 // them (Metrikin Fig. 29d). World frame; every load is the load ON the vessel (docs/output.md).

@@ -1,6 +1,7 @@
 #include "kernels/world/world_state.hpp"
 
 #include <array>
+#include <string>
 
 namespace icetank {
 
@@ -61,6 +62,13 @@ void loadWorldState(StateReader& in, World& world) {
   in.get(world.step);
   world.env.current_mps = getVec3(in);
   world.floes.loadState(in);
+  // The material table comes from the scenario, not the stream: a stored index past it is a corrupt or
+  // foreign checkpoint (input), refused here so that the kernels may assert it (kernels/fluid_forces.hpp).
+  for (std::int64_t i = 0; i < world.floes.size(); ++i)
+    if (world.floes.material(i) >= world.ice_materials.size())
+      in.fail("floe " + std::to_string(world.floes.id(i)) + " names material " +
+              std::to_string(world.floes.material(i)) + "; the scenario builds " +
+              std::to_string(world.ice_materials.size()));
   in.section("rigid_bodies");
   const auto bodies = in.get<std::uint64_t>();
   if (bodies != world.bodies.size())

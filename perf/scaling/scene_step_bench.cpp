@@ -54,7 +54,7 @@ double g_rss_after_steps = 0;   // of the last runOnce, sampled before its simul
 
 struct Result {
   double ms_per_step = 0, cpu_ms_per_step = 0, bytes_per_floe = 0;
-  std::array<double, 8> stage_ms{};
+  StageTimes stage_ms{};
   std::uint64_t hash = 0;
   std::int64_t floes = 0, contacts = 0;
 };
@@ -102,7 +102,7 @@ Result runOnce(const FieldSource& src, std::int64_t warmup, std::int64_t steps) 
   Result r;
   r.ms_per_step = 1e3 * wall / static_cast<double>(steps);
   r.cpu_ms_per_step = 1e3 * (cpuSeconds() - cpu0) / static_cast<double>(steps);
-  for (std::size_t s = 0; s < 8; ++s) r.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / static_cast<double>(steps);
+  for (std::size_t s = 0; s < kStageCount; ++s) r.stage_ms[s] = 1e3 * (sim.stageTimes()[s] - before[s]) / static_cast<double>(steps);
   r.hash = sim.stateHash();
   r.floes = sim.world().floes.size();
   r.contacts = sim.lastRecord().contacts;
@@ -112,7 +112,7 @@ Result runOnce(const FieldSource& src, std::int64_t warmup, std::int64_t steps) 
 }
 
 void print(const Result& r, int threads) {
-  for (std::size_t s = 0; s < 8; ++s)
+  for (std::size_t s = 0; s < kStageCount; ++s)
     std::printf("stage=%s floes=%lld threads=%d ms_per_step=%.3f\n", kStageNames[s], static_cast<long long>(r.floes),
                 threads, r.stage_ms[s]);
   std::printf("stage=scene_step floes=%lld contacts=%lld threads=%d ms_per_step=%.3f cpu_ms_per_step=%.3f "

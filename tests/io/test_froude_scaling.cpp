@@ -49,7 +49,7 @@ std::string modelResult(const std::string& dir) {
   r.rpy_rad = {0.1, 0, 0};
   r.angular_velocity_radps = {0, 0, 0.2};
   r.kinetic_energy_J = 1;
-  r.stage_time_s[1] = 0.004;   // wall clock: stays
+  r.stage_time_s[kStageBroadPhase] = 0.004;   // wall clock: stays
   World w;
   FloeSpec f;
   f.outline_world_m = {{1, 0}, {2, 0}, {2, 1}, {1, 1}};

@@ -115,7 +115,7 @@ void checkSeriesEqual(const ResultReader& r, const std::vector<StepRecord>& writ
     }
     CHECK(e.at(i) == w.kinetic_energy_J);
     CHECK(c.at(i) == static_cast<double>(w.contacts));
-    CHECK(solve.at(i) == w.stage_time_s[4]);
+    CHECK(solve.at(i) == w.stage_time_s[kStageSolve]);
   }
 }
 
@@ -167,7 +167,7 @@ TEST_CASE("every time series, counter and timing dataset carries its units attri
       ++n;
     }
   }
-  CHECK(n == 2 + 22 + 10 + 8);   // time, step, 22 vectors (8 of the hull load split); 10 counters; 8 stage timings
+  CHECK(n == 2 + 22 + 10 + kStageCount);   // time, step, 22 vectors (8 of the hull load split); 10 counters; stage timings
   CHECK(r.series("/timeseries/contact_force_N").units == "N");
   CHECK(r.series("/timeseries/velocity_mps").units == "m/s");
   CHECK(r.series("/counters/kinetic_energy_J").units == "J");

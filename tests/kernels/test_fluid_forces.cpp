@@ -368,12 +368,3 @@ TEST_CASE("the floe kernel adds gravity plus the scalar fluid load to every floe
     REQUIRE(load3(floes.torque_Nm, i) == f.torque_Nm);
   }
 }
-
-TEST_CASE("a floe naming a material that does not exist is rejected before the kernel runs", "[kernels][fluid]") {
-  FloeBuffers floes;
-  FloeSpec s;
-  s.outline_world_m = {{0, 0}, {1, 0}, {0, 1}};
-  s.material = 2;
-  floes.append({s});
-  CHECK_THROWS_AS(applyFloeGravityAndFluid(floes, Environment{}, {IceMaterial{}}), std::invalid_argument);
-}

@@ -30,3 +30,6 @@ icetank_add_test_suite(test_check_matches_run SOURCES test_check_matches_run.cpp
 icetank_add_test_suite(test_checkpoint_restart SOURCES test_checkpoint_restart.cpp LIBS icetank_library)
 # Golden states (issue 19): the built-in scenarios end in recorded state hashes (Release builds).
 icetank_add_test_suite(test_golden_state SOURCES test_golden_state.cpp LIBS icetank_library)
+# The World validation pass inside the step (issue 19): the built-in scenarios pass it, a broken World stops
+# after the first stage in validation builds (tools/sanitize.sh runs this suite with ICETANK_VALIDATE=ON).
+icetank_add_test_suite(test_world_validation_step SOURCES test_world_validation_step.cpp LIBS icetank_library)

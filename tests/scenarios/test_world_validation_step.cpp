@@ -1,0 +1,52 @@
+// The World validation pass inside the step (issue 19): in validation builds (Debug, ICETANK_VALIDATE=ON,
+// the sanitizer job) Simulation::step() checks the World after every stage and stops at the first broken
+// invariant, naming the stage; in Release it does not run. The built-in scenarios themselves pass it: in a
+// validation build after every stage of every step run here, in any build at the end of the run.
+#include <catch2/catch.hpp>
+
+#include "kernels/assert.hpp"
+#include "kernels/world/world_validation.hpp"
+#include "scenarios/builtin.hpp"
+#include "scenarios/simulation.hpp"
+
+#include <limits>
+
+using namespace icetank;
+using Catch::Matchers::Contains;
+
+namespace {
+SimulationOptions quiet(std::int64_t steps) {
+  SimulationOptions o;
+  o.write_output = false;
+  o.steps = steps;
+  return o;
+}
+}  // namespace
+
+TEST_CASE("the built-in scenarios with fracture pass the World validation pass", "[scenarios][validation]") {
+  // Managed ice with splitting and bending, and level ice with bending (new pieces, convex decomposition).
+  for (const char* name : {"default", "level_icebreaker"}) {
+    INFO(name);
+    Simulation sim(loadScenario(name), quiet(20));
+    REQUIRE_NOTHROW(sim.run());   // validated after each stage where kValidationBuild
+    CHECK_NOTHROW(validateWorld(sim.world(), "the last step"));
+  }
+}
+
+TEST_CASE("a step from a broken World stops after the first stage in a validation build", "[scenarios][validation]") {
+  Simulation sim(loadScenario("default"), quiet(5));
+  REQUIRE(sim.world().floes.size() >= 2);
+  sim.world().floes.id(1) = sim.world().floes.id(0);   // a duplicate id: changes no dynamics
+  if constexpr (kValidationBuild) {
+    CHECK_THROWS_WITH(sim.step(), Contains("after stage 'external_loads'") && Contains("not unique"));
+  } else {
+    CHECK_NOTHROW(sim.step());   // Release: no pass, no cost
+  }
+}
+
+TEST_CASE("a NaN velocity is caught after the stage that follows it in a validation build", "[scenarios][validation]") {
+  if constexpr (!kValidationBuild) return;   // Release: the divergence guard would report it at the step's end
+  Simulation sim(loadScenario("default"), quiet(5));
+  sim.world().floes.velocity_mps(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(sim.step(), Contains("after stage 'external_loads'") && Contains("velocity_mps is not finite"));
+}
