@@ -2,8 +2,6 @@
 
 #include "kernels/parallel.hpp"
 
-#include <tbb/parallel_sort.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,7 +14,7 @@ struct Bounds2 {
   double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
 };
 
-inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, const Eigen::Vector3d& blo,
+ICETANK_KERNEL inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, const Eigen::Vector3d& blo,
                      const Eigen::Vector3d& bhi) {
   // Inclusive: touching boxes are candidates (zero collision margin, Metrikin Sec. 5.1).
   return alo.x() <= bhi.x() && blo.x() <= ahi.x() && alo.y() <= bhi.y() && blo.y() <= ahi.y() &&
@@ -26,11 +24,11 @@ inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, con
 // Outward rounding to float: the float box contains the double box, so a float test never misses a pair.
 // The conversion errs by at most half a float ulp (|f| 2^-24); moving by |f| 2^-22 (rounded, still more than
 // 1.5 ulp) plus the smallest normal float covers it without a branch.
-inline float floatBelow(double x) {
+ICETANK_KERNEL inline float floatBelow(double x) {
   const auto f = static_cast<float>(x);
   return f - (std::abs(f) * 2.384185791015625e-7f + std::numeric_limits<float>::min());
 }
-inline float floatAbove(double x) {
+ICETANK_KERNEL inline float floatAbove(double x) {
   const auto f = static_cast<float>(x);
   return f + (std::abs(f) * 2.384185791015625e-7f + std::numeric_limits<float>::min());
 }
@@ -200,9 +198,8 @@ void BroadPhase::buildCells(const World& world) {
   std::size_t w = 0;
   for (Index i = 0; i < n; ++i)
     if (!is_big_[static_cast<std::size_t>(i)]) entries_[w++] = makeEntry(cell_of[i], i, lo, hi);
-  tbb::parallel_sort(entries_.begin(), entries_.end(), [](const CellEntry& x, const CellEntry& y) {
-    return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe;
-  });
+  parallelSort("icetank::broad_phase::sort_cells", entries_.begin(), entries_.end(),
+               [](const CellEntry& x, const CellEntry& y) { return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe; });
   cell_keys_.clear();
   cell_key_begin_.clear();
   for (std::size_t k = 0; k < entries_.size(); ++k) {

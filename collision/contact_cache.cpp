@@ -3,8 +3,6 @@
 #include "collision/detail/body_pieces.hpp"
 #include "kernels/parallel.hpp"
 
-#include <tbb/parallel_sort.h>
-
 #include <algorithm>
 
 namespace icetank {
@@ -34,12 +32,13 @@ void ContactCache::store(const World& world, const ContactBuffers& contacts) {
     e[i] = {stableBodyKey(world, ba(i)), stableBodyKey(world, bb(i)), feat(i), i, {jn(i), j1(i), j2(i)}};
   });
   // The row breaks ties, so the order is total and the parallel sort is deterministic.
-  tbb::parallel_sort(entries_.begin(), entries_.end(), [](const Entry& x, const Entry& y) {
+  const auto less = [](const Entry& x, const Entry& y) {
     if (x.key_a != y.key_a) return x.key_a < y.key_a;
     if (x.key_b != y.key_b) return x.key_b < y.key_b;
     if (x.feature != y.feature) return x.feature < y.feature;
     return x.row < y.row;
-  });
+  };
+  parallelSort("icetank::contact_cache::sort", entries_.begin(), entries_.end(), less);
   entries_.erase(std::unique(entries_.begin(), entries_.end(),
                              [](const Entry& x, const Entry& y) {
                                return x.key_a == y.key_a && x.key_b == y.key_b && x.feature == y.feature;

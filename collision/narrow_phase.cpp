@@ -5,8 +5,6 @@
 #include "collision/detail/sat.hpp"
 #include "kernels/parallel.hpp"
 
-#include <tbb/parallel_sort.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -311,7 +309,7 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
         },
         [](std::int64_t x, std::int64_t y) { return x + y; });
     if (unsorted > 0)
-      tbb::parallel_sort(axis_next_.begin(), axis_next_.end(), less);   // keys are unique: deterministic
+      parallelSort("icetank::narrow_phase::axis_sort", axis_next_.begin(), axis_next_.end(), less);   // keys are unique
   }
   axis_cache_.swap(axis_next_);
 }

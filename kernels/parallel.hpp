@@ -1,5 +1,7 @@
 #pragma once
-// The one dispatch helper of icetank (shared/DESIGN.md, "Parallelism").
+// The one dispatch helper of icetank, and the only way into parallelism (docs/architecture.md,
+// "Parallelism"): parallel loops, ordered reductions, the exclusive scan of count -> scan -> fill, the
+// deterministic sort, and the kernel annotation. No other file includes a TBB algorithm header.
 //
 // Every kernel is a plain functor over an index range. When Kokkos' default execution space is parallel
 // (a Kokkos built with OpenMP, Threads or CUDA) the range runs there; with Debian's Serial-only Kokkos it runs
@@ -7,14 +9,28 @@
 //
 // Determinism: parallelFor bodies write only to their own index, so the result never depends on the
 // schedule. Reductions go through parallelReduceOrdered, which cuts the range into blocks whose size does not
-// depend on the thread count and combines the block results serially, in index order.
+// depend on the thread count and combines the block results serially, in index order. Sorts go through
+// parallelSort, whose comparator must be a strict total order (checked in validation builds).
+#include "kernels/assert.hpp"
+
 #include <Kokkos_Core.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+// ICETANK_KERNEL marks a function that a kernel body calls (ICETANK_KERNEL inline double f(...)): empty on
+// the host, where TBB or a host Kokkos runs the bodies; a device backend makes it KOKKOS_FUNCTION
+// (__host__ __device__), so that the same function compiles for both (docs/architecture.md lists which
+// kernels would build unchanged).
+#if defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ENABLE_HIP) || defined(KOKKOS_ENABLE_SYCL)
+#define ICETANK_KERNEL KOKKOS_FUNCTION
+#else
+#define ICETANK_KERNEL
+#endif
 
 namespace icetank {
 
@@ -127,16 +143,19 @@ void parallelForBlocks(const char* label, Index n, Index block, const Body& body
 }
 
 // Deterministic reduction: map(begin, end) -> T per fixed block, then combine(acc, part) serially in order.
+// By value: the block body holds copies of `map` and of the bounds (as a device kernel would), writes its
+// result to its own slot, and the reduction returns T; nothing is shared but the slot array.
 template <class T, class Map, class Combine>
 T parallelReduceOrdered(const char* label, Index n, T init, const Map& map, const Combine& combine,
                         Index block = 4096) {
   if (n <= 0) return init;
   const Index n_blocks = (n + block - 1) / block;
   std::vector<T> partial(static_cast<std::size_t>(n_blocks), init);
-  detail::forEachBlock(label, n_blocks, [&](Index b) {
+  T* const slots = partial.data();
+  detail::forEachBlock(label, n_blocks, [=](Index b) {
     const Index begin = b * block;
     const Index end = begin + block < n ? begin + block : n;
-    partial[static_cast<std::size_t>(b)] = map(begin, end);
+    slots[b] = map(begin, end);
   });
   T acc = init;
   for (const T& p : partial) acc = combine(acc, p);
@@ -154,6 +173,34 @@ OffsetT exclusiveScan(const CountT* counts, Index n, OffsetT* offsets) {
   }
   offsets[n] = sum;
   return sum;
+}
+
+// The same in place: v[0..n) holds counts on entry and their offsets on return, v[n] the total (v has n + 1
+// entries). The count pass writes v[i], this turns it into the fill pass's start indices.
+template <class OffsetT>
+OffsetT exclusiveScanInPlace(OffsetT* v, Index n) {
+  OffsetT sum = 0;
+  for (Index i = 0; i < n; ++i) {
+    const OffsetT c = v[i];
+    v[i] = sum;
+    sum += c;
+  }
+  v[n] = sum;
+  return sum;
+}
+
+// Sorts [first, last) by `less` in parallel (tbb::parallel_sort on the host, which is not stable).
+// Deterministic because `less` must be a strict total order on the elements present: no two of them
+// equivalent (a key with a unique field, e.g. an index, as the last tie-breaker), so the sorted sequence is
+// unique whatever the schedule. Validation builds check that the result is strictly increasing.
+template <class RandomIt, class Less>
+void parallelSort(const char* label, RandomIt first, RandomIt last, const Less& less) {
+  (void)label;
+  tbb::parallel_sort(first, last, less);
+  if constexpr (kValidationBuild) {
+    for (RandomIt it = first; it != last && it + 1 != last; ++it)
+      ICETANK_ASSERT(less(*it, *(it + 1)), "parallelSort needs a total order: two elements compare equivalent");
+  }
 }
 
 }  // namespace icetank
