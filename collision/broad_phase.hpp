@@ -16,6 +16,7 @@
 //
 // The AABBs are read, not computed: call FloeBuffers::updateAabbs() after integration. Rigid AABBs are
 // computed here per collision piece (a vessel's overall box would catch many floes no piece touches).
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
@@ -59,6 +60,8 @@ class BroadPhase {
 
   BroadPhase() = default;
   explicit BroadPhase(const Options& options) : options_(options) {}
+  // The options a scenario sets (<broad_phase_*> of <simulation>, docs/scenario.md).
+  static Options optionsFrom(const SimulationSettings& simulation);
 
   // Fills `pairs` (cleared first) with all overlapping pairs, sorted by (a, b). See the header comment.
   void findPairs(const World& world, std::vector<BodyPair>& pairs);
@@ -103,8 +106,7 @@ class BroadPhase {
   std::vector<std::uint32_t> cell_begin_;     // dense table: ncells + 1 offsets into entries_
   std::vector<std::uint64_t> cell_keys_;      // sorted table: unique cells ...
   std::vector<std::int64_t> cell_key_begin_;  // ... and their offsets (+1 sentinel)
-  std::vector<std::vector<BodyPair>> chunk_pairs_;   // per chunk of floes: its floe-floe pairs, sorted
-  std::vector<std::int64_t> chunk_offsets_;   // exclusive scan of the chunk sizes
+  std::vector<std::int64_t> pair_offset_;     // n + 1: per floe, where its floe-floe pairs start (scan of counts)
   std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted
   std::vector<BodyPair> extra_;               // pairs involving big floes or rigid bodies
 };

@@ -55,6 +55,7 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
   const SimulationType& type = scenario_.scene.type;
   steps_total_ = options_.steps >= 0 ? options_.steps : scenario_.simulation.steps;
   s.solver_settings = solverSettingsFrom(scenario_.simulation, referenceSpeed(scenario_));
+  s.broad = BroadPhase(BroadPhase::optionsFrom(scenario_.simulation));
   s.fracture_settings = fractureSettingsFrom(scenario_.scene.ice);
   s.current0_mps = w.env.current_mps;
 

@@ -117,6 +117,12 @@ void readSimulationSection(XmlElement& e, SimulationSettings& s) {
   using V = SimulationSettings::VesselConstraints;
   e.word("vessel_constraints", s.vessel_constraints, {{"sequential", V::Sequential}, {"mass_splitting", V::MassSplitting}});
   e.number("split_impulse_beta0", s.split_impulse_beta0, closed(0, 1));
+  // Broad-phase tuning (docs/scenario.md): finer than 64 cells per extent only adds rows to every query; a
+  // big-floe factor under 2 would send a large share of an ordinary field to the brute-force big-floe set.
+  e.integer("broad_phase_cells_per_extent", s.broad_phase_cells_per_extent, closed(1, 64));
+  e.number("broad_phase_big_floe_factor", s.broad_phase_big_floe_factor, closed(2, 1000));
+  using C = SimulationSettings::CellTable;
+  e.word("broad_phase_cell_table", s.broad_phase_cell_table, {{"auto", C::Auto}, {"sorted", C::Sorted}});
   e.finish();
 }
 

@@ -38,6 +38,13 @@ struct SimulationSettings {
   enum class Friction { Isotropic, Pyramid } friction = Friction::Isotropic;
   enum class VesselConstraints { Sequential, MassSplitting } vessel_constraints = VesselConstraints::Sequential;
   double split_impulse_beta0 = 0.8; // beta_0 of the split-impulse position correction (Sec. 5.6)
+  // Broad phase (collision/broad_phase.hpp, docs/collision.md): grid cell edge = largest small-floe extent /
+  // broad_phase_cells_per_extent; a floe wider than broad_phase_big_floe_factor x the mean extent is queried,
+  // not inserted; the cell table is dense when compact unless `sorted` is asked for. The pairs, and so the
+  // results, do not depend on them: only the time of the stage does (perf/RESULTS.md).
+  int broad_phase_cells_per_extent = 2;
+  double broad_phase_big_floe_factor = 4.0;
+  enum class CellTable { Auto, Sorted } broad_phase_cell_table = CellTable::Auto;
 };
 
 // ---- <scene><vessel> ----

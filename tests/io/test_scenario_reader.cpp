@@ -66,6 +66,9 @@ TEST_CASE("every element of the full example lands in its Scenario field", "[io]
   CHECK(sim.friction == SimulationSettings::Friction::Pyramid);
   CHECK(sim.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting);
   CHECK(sim.split_impulse_beta0 == 0.6);
+  CHECK(sim.broad_phase_cells_per_extent == 3);
+  CHECK(sim.broad_phase_big_floe_factor == 5);
+  CHECK(sim.broad_phase_cell_table == SimulationSettings::CellTable::Sorted);
   const auto& v = s.scene.vessel;
   CHECK(v.present);
   CHECK(v.fluid_mesh_path == data("meshes/hull_fluid.obj"));   // relative to the scenario's directory
@@ -248,6 +251,19 @@ TEST_CASE("non-numeric and out-of-range values are refused with the accepted ran
              Contains("/scenario/scene/vessel/inertia_kgm2") && Contains("sum of the other two"));
   CHECK_THAT(scenarioError("<scenario><output><channels>pose loads</channels></output></scenario>"),
              Contains("/scenario/output/channels") && Contains("'loads' is not a channel"));
+}
+
+TEST_CASE("broad-phase options out of their range are refused with the element and the range", "[io][scenario][errors]") {
+  const auto sim = [](const std::string& body) { return "<scenario><simulation>" + body + "</simulation></scenario>"; };
+  CHECK_THAT(scenarioError(sim("<broad_phase_cells_per_extent>0</broad_phase_cells_per_extent>")),
+             Contains("case.xml: /scenario/simulation/broad_phase_cells_per_extent") && Contains("out of range") &&
+                 Contains("[1, 64]"));
+  CHECK_THAT(scenarioError(sim("<broad_phase_cells_per_extent>2.5</broad_phase_cells_per_extent>")),
+             Contains("/scenario/simulation/broad_phase_cells_per_extent") && Contains("not an integer"));
+  CHECK_THAT(scenarioError(sim("<broad_phase_big_floe_factor>1.5</broad_phase_big_floe_factor>")),
+             Contains("/scenario/simulation/broad_phase_big_floe_factor") && Contains("[2, 1000]"));
+  CHECK_THAT(scenarioError(sim("<broad_phase_cell_table>dense</broad_phase_cell_table>")),
+             Contains("/scenario/simulation/broad_phase_cell_table") && Contains("auto, sorted"));
 }
 
 TEST_CASE("missing required values and combinations that cannot run are refused", "[io][scenario][errors]") {

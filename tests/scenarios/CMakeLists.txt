@@ -33,3 +33,5 @@ icetank_add_test_suite(test_golden_state SOURCES test_golden_state.cpp LIBS icet
 # The World validation pass inside the step (issue 19): the built-in scenarios pass it, a broken World stops
 # after the first stage in validation builds (tools/sanitize.sh runs this suite with ICETANK_VALIDATE=ON).
 icetank_add_test_suite(test_world_validation_step SOURCES test_world_validation_step.cpp LIBS icetank_library)
+# Broad-phase options as scenario elements (issue 19): same pairs as brute force, same bits as the defaults.
+icetank_add_test_suite(test_broad_phase_options SOURCES test_broad_phase_options.cpp LIBS icetank_library)

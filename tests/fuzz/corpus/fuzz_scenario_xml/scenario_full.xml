@@ -16,6 +16,9 @@
     <friction>pyramid</friction>
     <vessel_constraints>mass_splitting</vessel_constraints>
     <split_impulse_beta0>0.6</split_impulse_beta0>
+    <broad_phase_cells_per_extent>3</broad_phase_cells_per_extent>
+    <broad_phase_big_floe_factor>5</broad_phase_big_floe_factor>
+    <broad_phase_cell_table>sorted</broad_phase_cell_table>
   </simulation>
   <scene>
     <vessel>

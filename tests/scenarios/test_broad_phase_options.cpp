@@ -1,0 +1,73 @@
+// Broad-phase options as scenario elements (issue 19): they change how the pairs are found, never which.
+// Oracles: the brute-force AABB overlap test over all floe pairs of a built-in scene, and the default
+// options' run, which a run with other options must reproduce bit for bit.
+#include <catch2/catch.hpp>
+
+#include "collision/broad_phase.hpp"
+#include "scenarios/builtin.hpp"
+#include "scenarios/scene_builder.hpp"
+#include "scenarios/simulation.hpp"
+
+#include <vector>
+
+using namespace icetank;
+
+namespace {
+Scenario withOptions(int cells_per_extent, double big_floe_factor, SimulationSettings::CellTable table) {
+  Scenario sc = loadScenario("default");
+  sc.simulation.broad_phase_cells_per_extent = cells_per_extent;
+  sc.simulation.broad_phase_big_floe_factor = big_floe_factor;
+  sc.simulation.broad_phase_cell_table = table;
+  return sc;
+}
+
+// All floe-floe pairs whose AABBs overlap (touching counts), by the O(N^2) test.
+std::vector<BodyPair> bruteForceFloePairs(const World& w) {
+  const auto lo = w.floes.aabb_min_m, hi = w.floes.aabb_max_m;
+  std::vector<BodyPair> out;
+  for (std::int64_t i = 0; i < w.floes.size(); ++i)
+    for (std::int64_t j = i + 1; j < w.floes.size(); ++j) {
+      bool hit = true;
+      for (int c = 0; c < 3; ++c) hit = hit && lo(i, c) <= hi(j, c) && lo(j, c) <= hi(i, c);
+      if (hit) out.push_back({floeHandle(i), floeHandle(j)});
+    }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("the scenario's broad-phase options reach the broad phase, whose pairs match brute force",
+          "[scenarios][broad_phase]") {
+  using C = SimulationSettings::CellTable;
+  for (const Scenario& sc : {withOptions(2, 4.0, C::Auto), withOptions(5, 2.5, C::Sorted), withOptions(1, 50, C::Auto)}) {
+    const BroadPhase::Options o = BroadPhase::optionsFrom(sc.simulation);
+    CHECK(o.cells_per_extent == sc.simulation.broad_phase_cells_per_extent);
+    CHECK(o.big_floe_factor == sc.simulation.broad_phase_big_floe_factor);
+    CHECK(o.force_sorted_cells == (sc.simulation.broad_phase_cell_table == C::Sorted));
+    SceneInfo info;
+    World w = buildWorld(sc, info);
+    w.floes.updateAabbs();
+    REQUIRE(w.floes.size() > 100);
+    BroadPhase bp(o);
+    std::vector<BodyPair> pairs;
+    bp.findPairs(w, pairs);
+    std::vector<BodyPair> floe_pairs;
+    for (const BodyPair& p : pairs)
+      if (!isRigid(p.a) && !isRigid(p.b)) floe_pairs.push_back(p);
+    INFO("cells_per_extent " << o.cells_per_extent << ", big_floe_factor " << o.big_floe_factor);
+    CHECK(floe_pairs == bruteForceFloePairs(w));
+    if (o.force_sorted_cells) CHECK_FALSE(bp.usedDenseCells());
+  }
+}
+
+TEST_CASE("another cell size, big-floe factor or cell table gives the default run's bits", "[scenarios][broad_phase]") {
+  using C = SimulationSettings::CellTable;
+  SimulationOptions quiet;
+  quiet.write_output = false;
+  quiet.steps = 40;
+  Simulation reference(withOptions(2, 4.0, C::Auto), quiet);
+  reference.run();
+  Simulation other(withOptions(5, 2.5, C::Sorted), quiet);
+  other.run();
+  CHECK(other.lastRecord().contacts == reference.lastRecord().contacts);
+  CHECK(other.stateHash() == reference.stateHash());
+}
