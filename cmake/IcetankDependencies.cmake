@@ -11,7 +11,7 @@ find_package(CGAL REQUIRED)
 find_package(MPI COMPONENTS CXX)       # optional: `icetank sweep` across ranks
 
 # Kokkos: prefer a full Kokkos install (may have OpenMP/CUDA); fall back to Debian's Trilinos Kokkos,
-# whose Kokkos::kokkos target points at a missing include directory (see shared/DESIGN.md). We repair it
+# whose Kokkos::kokkos target points at a missing include directory (docs/architecture.md, "Platform"). We repair it
 # in one place: icetank_kokkos is what every target links.
 add_library(icetank_kokkos INTERFACE)
 find_package(Kokkos QUIET CONFIG)

@@ -1,5 +1,5 @@
 #pragma once
-// Ice fracture, the stage after the solve (Metrikin 2014 Sec. 5.5; shared/DESIGN.md "one time step"):
+// Ice fracture, the stage after the solve (Metrikin 2014 Sec. 5.5; docs/architecture.md "One time step"):
 // every crushing patch with a load is tested in parallel (radial crack, then splitting, then bending), the
 // results are collected in a fixed order into one FloeBatch, level-ice updates and FractureEvents, and
 // applyFractures changes the world in one compaction pass. Same history at any thread count: each candidate

@@ -1,5 +1,5 @@
 #pragma once
-// Ice floes as structure-of-arrays (shared/DESIGN.md, "Data layout").
+// Ice floes as structure-of-arrays (docs/architecture.md, "Data layout").
 //
 // Hot part: what every step touches (pose, velocity, inverse mass and inertia, AABB, accumulated load).
 // Cold part: shape and material (polygon outline in one flat buffer with offsets, convex pieces of concave
