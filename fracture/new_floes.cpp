@@ -2,6 +2,7 @@
 
 #include "fracture/detail/cgal_polygons.hpp"
 #include "fracture/detail/polygon_cleaning.hpp"
+#include "kernels/geometry/polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ FinishedPieces finishPieces(const std::vector<Polygon2>& raw, const FractureThre
       continue;
     }
     std::vector<Polygon2> pieces;
-    if (!fd::isConvexPolygon(cleaned.polygon)) {
+    if (!isConvex(cleaned.polygon)) {
       const std::vector<Polygon2> parts = fd::convexPartition(cleaned.polygon);
       if (parts.empty()) {   // not simple even after rollback: no collision shape can be made
         ++out.flakes_deleted;

@@ -42,19 +42,4 @@ CleaningResult cleanPolygon(const Polygon2& polygon, double min_edge_m, double k
   return r;
 }
 
-bool isConvexPolygon(const Polygon2& p) {
-  const std::size_t n = p.size();
-  if (n < 3) return false;
-  double s_prev = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d e0 = p[(i + 1) % n] - p[i];
-    const Eigen::Vector2d e1 = p[(i + 2) % n] - p[(i + 1) % n];
-    const double s = e0.x() * e1.y() - e0.y() * e1.x();
-    if (std::abs(s) <= 1e-12 * e0.norm() * e1.norm()) continue;
-    if (s_prev * s < 0) return false;
-    s_prev = s;
-  }
-  return s_prev != 0;
-}
-
 }  // namespace icetank::fracture_detail

@@ -19,8 +19,6 @@ struct CleaningResult {
 // polygon intersects itself the original vertices are restored (rolled_back = true).
 CleaningResult cleanPolygon(const Polygon2& polygon, double min_edge_m, double kappa_limit = 0.99);
 
-// Alg. 11: convex when all cross products of consecutive edges have one sign (zero ones, from collinear
-// vertices, are skipped). Every vertex is checked (the paper's loop skips the one before the last).
-bool isConvexPolygon(const Polygon2& polygon);
+// Alg. 11 (the convexity test) is icetank::isConvex, kernels/geometry/polygon.hpp: one test for every stage.
 
 }  // namespace icetank::fracture_detail

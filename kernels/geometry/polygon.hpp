@@ -31,7 +31,11 @@ struct PrismMassProperties {
 };
 PrismMassProperties prismMassProperties(const Polygon2& ccw_polygon, double thickness_m, double density_kgpm3);
 
-bool isConvex(const Polygon2& p);                 // strictly convex or with collinear vertices, any winding
+// Metrikin Alg. 11, the one convexity test of icetank: convex when all cross products of consecutive edges
+// have one sign (those within 1e-12 |e0| |e1| of zero, from collinear vertices, are skipped); every vertex is
+// checked (the paper's loop skips the one before the last). Any winding; fewer than 3 vertices or all
+// collinear: not convex.
+bool isConvex(const Polygon2& p);
 bool isCounterClockwise(const Polygon2& p);
 double maxRadius(const Polygon2& p, const Eigen::Vector2d& about);
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fracture/fracture.hpp"
+#include "kernels/geometry/polygon.hpp"
 #include "rectangular_sheet.hpp"
 #include "fracture/detail/polygon_cleaning.hpp"
 #include "fracture/plate_formulas.hpp"
@@ -157,7 +158,7 @@ TEST_CASE("the level ice sheet stays and loses exactly the area of the pieces it
   CHECK(area(after.outline_m) == Approx(r.records[0].remaining_area_m2).epsilon(1e-14));
   double pieces = 0;
   for (const Polygon2& c : after.convex_pieces_m) {
-    CHECK(fracture_detail::isConvexPolygon(c));
+    CHECK(isConvex(c));
     pieces += area(c);
   }
   CHECK(pieces == Approx(area(after.outline_m)).epsilon(1e-12));
@@ -247,7 +248,7 @@ TEST_CASE("the same patches give the same batch and events at 1 and 2 threads", 
   // No piece below the flake limit survives, and every concave child has convex pieces summing to it.
   for (const FloeSpec& s : a.batch.append) {
     CHECK(area(s.outline_world_m) >= settings().thresholds.flake_area_m2);
-    if (!fracture_detail::isConvexPolygon(s.outline_world_m)) {
+    if (!isConvex(s.outline_world_m)) {
       double sum = 0;
       for (const Polygon2& c : s.convex_pieces_world_m) sum += area(c);
       CHECK(sum == Approx(area(s.outline_world_m)).epsilon(1e-9));

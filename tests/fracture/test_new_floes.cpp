@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "fracture/detail/cgal_polygons.hpp"
+#include "kernels/geometry/polygon.hpp"
 #include "fracture/detail/polygon_cleaning.hpp"
 #include "fracture/new_floes.hpp"
 
@@ -38,7 +39,7 @@ TEST_CASE("an L-shaped piece is decomposed into convex pieces whose areas sum to
   const auto parts = fracture_detail::convexPartition(l_shape);
   CHECK(parts.size() == 2);   // the optimal partition of an L
   for (const Polygon2& p : parts) {
-    CHECK(fracture_detail::isConvexPolygon(p));
+    CHECK(isConvex(p));
     CHECK(signedArea(p) > 0);
     for (const V& v : p) CHECK(isOriginalVertex(l_shape, v));   // no Steiner points
   }
@@ -51,7 +52,7 @@ TEST_CASE("a many-vertex concave piece takes the approximate partition and still
   REQUIRE(s.size() > fracture_detail::kOptimalPartitionMaxVertices);
   const auto parts = fracture_detail::convexPartition(s);
   CHECK(parts.size() >= 16);
-  for (const Polygon2& p : parts) CHECK(fracture_detail::isConvexPolygon(p));
+  for (const Polygon2& p : parts) CHECK(isConvex(p));
   CHECK(totalArea(parts) == Approx(std::abs(signedArea(s))).epsilon(1e-12));
   // A convex polygon is its own one piece.
   CHECK(fracture_detail::convexPartition({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).size() == 1);

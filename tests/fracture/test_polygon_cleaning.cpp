@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "fracture/detail/crack_geometry.hpp"
+#include "kernels/geometry/polygon.hpp"
 #include "fracture/detail/polygon_cleaning.hpp"
 
 #include <cmath>
@@ -54,10 +55,10 @@ TEST_CASE("a sliver cleans down below three vertices", "[fracture][cleaning]") {
 }
 
 TEST_CASE("convexity follows the sign of consecutive edge cross products (Alg. 11)", "[fracture][cleaning]") {
-  CHECK(isConvexPolygon({{0, 0}, {2, 0}, {2, 2}, {0, 2}}));
-  CHECK(isConvexPolygon({{0, 0}, {0, 2}, {2, 2}, {2, 0}}));             // clockwise, still convex
-  CHECK(isConvexPolygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}));     // collinear vertex is fine
-  CHECK_FALSE(isConvexPolygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));   // L-shape
+  CHECK(isConvex({{0, 0}, {2, 0}, {2, 2}, {0, 2}}));
+  CHECK(isConvex({{0, 0}, {0, 2}, {2, 2}, {2, 0}}));             // clockwise, still convex
+  CHECK(isConvex({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}));     // collinear vertex is fine
+  CHECK_FALSE(isConvex({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));   // L-shape
   // The reflex vertex is the one before the last: the paper's loop would miss it.
-  CHECK_FALSE(isConvexPolygon({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}}));
+  CHECK_FALSE(isConvex({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 2}}));
 }
