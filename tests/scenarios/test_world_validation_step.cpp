@@ -23,11 +23,30 @@ SimulationOptions quiet(std::int64_t steps) {
 }
 }  // namespace
 
-TEST_CASE("the built-in scenarios with fracture pass the World validation pass", "[scenarios][validation]") {
-  // Managed ice with splitting and bending, and level ice with bending (new pieces, convex decomposition).
-  for (const char* name : {"default", "level_icebreaker"}) {
+namespace {
+// The sanitizer build cannot run CGAL's regular Booleans (a UBSan vptr report inside CGAL 5.5,
+// docs/fuzzing.md), which bending calls: there the scenarios run with fracture off (crushing stays on).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kCgalBooleansRun = false;
+#else
+constexpr bool kCgalBooleansRun = true;
+#endif
+#elif defined(__SANITIZE_ADDRESS__)
+constexpr bool kCgalBooleansRun = false;
+#else
+constexpr bool kCgalBooleansRun = true;
+#endif
+}  // namespace
+
+TEST_CASE("the built-in scenarios pass the World validation pass", "[scenarios][validation]") {
+  // Managed ice (towing), DP in a turning current, a moored cone, and level ice; with fracture (new floes,
+  // convex decomposition, level-ice pieces) where CGAL's Booleans can run.
+  for (const char* name : {"default", "dp_fullscale", "moored_cone", "level_icebreaker"}) {
     INFO(name);
-    Simulation sim(loadScenario(name), quiet(20));
+    Scenario sc = loadScenario(name);
+    if (!kCgalBooleansRun) sc.scene.ice.breakable = false;
+    Simulation sim(sc, quiet(20));
     REQUIRE_NOTHROW(sim.run());   // validated after each stage where kValidationBuild
     CHECK_NOTHROW(validateWorld(sim.world(), "the last step"));
   }
