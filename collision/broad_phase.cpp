@@ -10,6 +10,10 @@ namespace icetank {
 
 namespace {
 
+// Floes per chunk of the pair search: each chunk collects its pairs in its own buffer (one pass, no count
+// pass), and the buffers are concatenated in chunk order.
+constexpr Index kFloesPerChunk = 1024;
+
 struct Bounds2 {
   double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
 };
@@ -279,30 +283,41 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   const Index n = world.floes.size();
   const auto lo = world.floes.aabb_min_m;
   const auto hi = world.floes.aabb_max_m;
+  const Index n_chunks = (n + kFloesPerChunk - 1) / kFloesPerChunk;
+  if (static_cast<Index>(chunk_pairs_.size()) < n_chunks) chunk_pairs_.resize(static_cast<std::size_t>(n_chunks));
+  std::vector<BodyPair>* const chunks = chunk_pairs_.data();
   const auto is_big = is_big_.data();
-  // Count -> exclusive scan -> fill (Cabana's idiom; no container grows inside a parallel body). Each floe
-  // owns the pairs with higher-index partners: the count pass sizes its segment, the fill pass writes it and
-  // sorts it by b. Segments follow in floe order, so the result is sorted by (a, b) at any thread count.
-  pair_offset_.resize(static_cast<std::size_t>(n) + 1);
-  std::int64_t* const offset = pair_offset_.data();
-  parallelFor("icetank::broad_phase::count", n, [&](Index i) {
-    std::int64_t c = 0;
-    if (!is_big[i]) queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) { c += j > i ? 1 : 0; });
-    offset[i] = c;
+  // One pass: each floe owns the pairs with higher-index partners and appends them, sorted by b, to its
+  // chunk's buffer. Floes ascend within a chunk and chunks are concatenated in order, so the result is
+  // sorted by (a, b) whatever the chunking or the thread count. The buffers keep their capacity.
+  // Not count -> scan -> fill: a count pass repeats every grid query, and measured +63 % instructions for
+  // this stage and +10 % for the whole step in the perf gate (docs/architecture.md, "Kernels and a device
+  // backend"); a device build would pay that, the host build does not.
+  parallelForBlocks("icetank::broad_phase::pairs", n, kFloesPerChunk, [&](Index begin, Index end) {
+    // Work on a local vector (its storage swapped in and out): the chunks' vector headers sit next to each
+    // other, and appending through them from two threads would share their cache lines.
+    std::vector<BodyPair> buf;
+    buf.swap(chunks[begin / kFloesPerChunk]);
+    buf.clear();
+    for (Index i = begin; i < end; ++i) {
+      if (is_big[i]) continue;
+      const std::size_t first = buf.size();
+      queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) {
+        if (j > i) buf.push_back({floeHandle(i), floeHandle(j)});
+      });
+      sortSegment(buf.data() + first, static_cast<std::int64_t>(buf.size() - first));
+    }
+    buf.swap(chunks[begin / kFloesPerChunk]);
   });
-  const std::int64_t total = exclusiveScanInPlace(offset, n);
+  chunk_offsets_.resize(static_cast<std::size_t>(n_chunks) + 1);
+  for (Index c = 0; c < n_chunks; ++c)
+    chunk_offsets_[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(chunks[c].size());
+  const std::int64_t total = exclusiveScanInPlace(chunk_offsets_.data(), n_chunks);
   out.resize(static_cast<std::size_t>(total));
+  const std::int64_t* const offsets = chunk_offsets_.data();
   BodyPair* const dst = out.data();
-  parallelFor("icetank::broad_phase::fill", n, [&](Index i) {
-    if (is_big[i]) return;
-    BodyPair* const segment = dst + offset[i];
-    std::int64_t w = 0;
-    queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) {
-      if (j > i) segment[w++] = {floeHandle(i), floeHandle(j)};
-    });
-    ICETANK_ASSERT(w == offset[i + 1] - offset[i], "the fill pass finds the pairs the count pass counted");
-    sortSegment(segment, w);
-  });
+  parallelFor("icetank::broad_phase::gather", n_chunks,
+              [&](Index c) { std::copy(chunks[c].begin(), chunks[c].end(), dst + offsets[c]); });
 }
 
 void BroadPhase::largeBodyPairs(const World& world) {
@@ -373,13 +388,14 @@ void BroadPhase::findPairs(const World& world, std::vector<BodyPair>& pairs) {
 
 double BroadPhase::bytesPerFloe() const {
   if (n_floes_ == 0) return 0;
-  const double bytes =
+  double bytes =
       static_cast<double>(is_big_.capacity() * sizeof(std::uint8_t) + floe_cell_.capacity() * sizeof(std::uint64_t) +
                           entries_.capacity() * sizeof(CellEntry) + cell_begin_.capacity() * sizeof(std::uint32_t) +
                           cell_keys_.capacity() * sizeof(std::uint64_t) +
                           cell_key_begin_.capacity() * sizeof(std::int64_t) +
-                          pair_offset_.capacity() * sizeof(std::int64_t) +
+                          chunk_offsets_.capacity() * sizeof(std::int64_t) +
                           (main_.capacity() + extra_.capacity()) * sizeof(BodyPair));
+  for (const std::vector<BodyPair>& c : chunk_pairs_) bytes += static_cast<double>(c.capacity() * sizeof(BodyPair));
   return bytes / static_cast<double>(n_floes_);
 }
 

@@ -106,7 +106,8 @@ class BroadPhase {
   std::vector<std::uint32_t> cell_begin_;     // dense table: ncells + 1 offsets into entries_
   std::vector<std::uint64_t> cell_keys_;      // sorted table: unique cells ...
   std::vector<std::int64_t> cell_key_begin_;  // ... and their offsets (+1 sentinel)
-  std::vector<std::int64_t> pair_offset_;     // n + 1: per floe, where its floe-floe pairs start (scan of counts)
+  std::vector<std::vector<BodyPair>> chunk_pairs_;   // per chunk of floes: its floe-floe pairs, sorted
+  std::vector<std::int64_t> chunk_offsets_;   // exclusive scan of the chunk sizes
   std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted
   std::vector<BodyPair> extra_;               // pairs involving big floes or rigid bodies
 };
