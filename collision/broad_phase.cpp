@@ -2,8 +2,6 @@
 
 #include "kernels/parallel.hpp"
 
-#include <tbb/parallel_sort.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,11 +10,15 @@ namespace icetank {
 
 namespace {
 
+// Floes per chunk of the pair search: each chunk collects its pairs in its own buffer (one pass, no count
+// pass), and the buffers are concatenated in chunk order.
+constexpr Index kFloesPerChunk = 1024;
+
 struct Bounds2 {
   double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
 };
 
-inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, const Eigen::Vector3d& blo,
+ICETANK_KERNEL inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, const Eigen::Vector3d& blo,
                      const Eigen::Vector3d& bhi) {
   // Inclusive: touching boxes are candidates (zero collision margin, Metrikin Sec. 5.1).
   return alo.x() <= bhi.x() && blo.x() <= ahi.x() && alo.y() <= bhi.y() && blo.y() <= ahi.y() &&
@@ -26,18 +28,14 @@ inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, con
 // Outward rounding to float: the float box contains the double box, so a float test never misses a pair.
 // The conversion errs by at most half a float ulp (|f| 2^-24); moving by |f| 2^-22 (rounded, still more than
 // 1.5 ulp) plus the smallest normal float covers it without a branch.
-inline float floatBelow(double x) {
+ICETANK_KERNEL inline float floatBelow(double x) {
   const auto f = static_cast<float>(x);
   return f - (std::abs(f) * 2.384185791015625e-7f + std::numeric_limits<float>::min());
 }
-inline float floatAbove(double x) {
+ICETANK_KERNEL inline float floatAbove(double x) {
   const auto f = static_cast<float>(x);
   return f + (std::abs(f) * 2.384185791015625e-7f + std::numeric_limits<float>::min());
 }
-
-// Floes per chunk of the pair search: each chunk collects its pairs in its own buffer (one pass, no count
-// pass), and the buffers are concatenated in chunk order.
-constexpr Index kFloesPerChunk = 1024;
 
 // Pairs of one floe are found in cell order; a short insertion sort puts them in b order.
 void sortSegment(BodyPair* p, std::int64_t n) {
@@ -86,6 +84,14 @@ PieceAabb rigidPieceAabb(const World& world, std::size_t body, std::size_t k) {
     box.max_m = box.max_m.cwiseMax(w);
   }
   return box;
+}
+
+BroadPhase::Options BroadPhase::optionsFrom(const SimulationSettings& simulation) {
+  Options o;
+  o.big_floe_factor = simulation.broad_phase_big_floe_factor;
+  o.cells_per_extent = simulation.broad_phase_cells_per_extent;
+  o.force_sorted_cells = simulation.broad_phase_cell_table == SimulationSettings::CellTable::Sorted;
+  return o;
 }
 
 void BroadPhase::chooseGrid(const World& world) {
@@ -200,9 +206,8 @@ void BroadPhase::buildCells(const World& world) {
   std::size_t w = 0;
   for (Index i = 0; i < n; ++i)
     if (!is_big_[static_cast<std::size_t>(i)]) entries_[w++] = makeEntry(cell_of[i], i, lo, hi);
-  tbb::parallel_sort(entries_.begin(), entries_.end(), [](const CellEntry& x, const CellEntry& y) {
-    return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe;
-  });
+  parallelSort("icetank::broad_phase::sort_cells", entries_.begin(), entries_.end(),
+               [](const CellEntry& x, const CellEntry& y) { return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe; });
   cell_keys_.clear();
   cell_key_begin_.clear();
   for (std::size_t k = 0; k < entries_.size(); ++k) {
@@ -285,6 +290,9 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   // One pass: each floe owns the pairs with higher-index partners and appends them, sorted by b, to its
   // chunk's buffer. Floes ascend within a chunk and chunks are concatenated in order, so the result is
   // sorted by (a, b) whatever the chunking or the thread count. The buffers keep their capacity.
+  // Not count -> scan -> fill: a count pass repeats every grid query, and measured +63 % instructions for
+  // this stage and +10 % for the whole step in the perf gate (docs/architecture.md, "Kernels and a device
+  // backend"); a device build would pay that, the host build does not.
   parallelForBlocks("icetank::broad_phase::pairs", n, kFloesPerChunk, [&](Index begin, Index end) {
     // Work on a local vector (its storage swapped in and out): the chunks' vector headers sit next to each
     // other, and appending through them from two threads would share their cache lines.
@@ -302,12 +310,9 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
     buf.swap(chunks[begin / kFloesPerChunk]);
   });
   chunk_offsets_.resize(static_cast<std::size_t>(n_chunks) + 1);
-  std::int64_t total = 0;
-  for (Index c = 0; c < n_chunks; ++c) {
-    chunk_offsets_[static_cast<std::size_t>(c)] = total;
-    total += static_cast<std::int64_t>(chunks[c].size());
-  }
-  chunk_offsets_[static_cast<std::size_t>(n_chunks)] = total;
+  for (Index c = 0; c < n_chunks; ++c)
+    chunk_offsets_[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(chunks[c].size());
+  const std::int64_t total = exclusiveScanInPlace(chunk_offsets_.data(), n_chunks);
   out.resize(static_cast<std::size_t>(total));
   const std::int64_t* const offsets = chunk_offsets_.data();
   BodyPair* const dst = out.data();

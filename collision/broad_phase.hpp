@@ -16,6 +16,7 @@
 //
 // The AABBs are read, not computed: call FloeBuffers::updateAabbs() after integration. Rigid AABBs are
 // computed here per collision piece (a vessel's overall box would catch many floes no piece touches).
+#include "kernels/types/scenario.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
@@ -59,6 +60,8 @@ class BroadPhase {
 
   BroadPhase() = default;
   explicit BroadPhase(const Options& options) : options_(options) {}
+  // The options a scenario sets (<broad_phase_*> of <simulation>, docs/scenario.md).
+  static Options optionsFrom(const SimulationSettings& simulation);
 
   // Fills `pairs` (cleared first) with all overlapping pairs, sorted by (a, b). See the header comment.
   void findPairs(const World& world, std::vector<BodyPair>& pairs);
