@@ -3,7 +3,7 @@
 // Sec. 5.6): contacts with non-penetration (0 <= p_n <= p_lim), restitution and Coulomb friction, plus the
 // carriage's prismatic joint, solved by projected Gauss-Seidel with warm starting.
 //
-// Parallel schedule of one iteration (shared/DESIGN.md, "Parallelism"):
+// Parallel schedule of one iteration (docs/architecture.md "Parallelism and determinism", docs/solver.md):
 //   colour 0 | colour 1 | ... | colour C-1       each colour: parallelFor over its manifolds
 //   sequential part: vessel and overflow manifolds in contact order, then the joints
 //   (mass splitting: vessel copies averaged)

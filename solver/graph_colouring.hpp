@@ -1,6 +1,6 @@
 #pragma once
-// Graph colouring of contact manifolds for the parallel Gauss-Seidel sweep (shared/DESIGN.md, "Parallelism";
-// the persistent colouring with an overflow colour follows Box2D v3's constraint graph).
+// Graph colouring of contact manifolds for the parallel Gauss-Seidel sweep (docs/architecture.md,
+// "Parallelism and determinism"; the persistent colouring with an overflow colour follows Box2D v3's constraint graph).
 //
 // Two manifolds of one colour never share a body that counts (a dynamic body that is not mass-split), so all
 // manifolds of a colour can be solved at the same time and the result does not depend on the schedule.

@@ -1,4 +1,4 @@
-// Graph colouring of the constraint graph (shared/DESIGN.md "Parallelism", Box2D's constraint graph): no two
+// Graph colouring of the constraint graph (docs/architecture.md "Parallelism and determinism", Box2D's constraint graph): no two
 // manifolds of one colour share a dynamic body, static and kinematic bodies do not count, the vessel's
 // manifolds are solved in order, overflow goes to the sequential part, and the colouring is deterministic
 // and persistent.
