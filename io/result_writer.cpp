@@ -596,10 +596,12 @@ void ResultWriter::addStepVesselContacts(std::int64_t step, const VesselContactR
 }
 
 void ResultWriter::appendStepContacts() {
-  if (!vesselContactsEveryStep()) return;
+  if (!vesselContactsEveryStep() || pending_step_contact_offsets_.empty()) return;
   Hdf5File& h = *h5_;
-  const VesselContactRecord& p = pending_step_contacts_;
-  const std::uint64_t m = p.size();
+  VesselContactRecord& p = pending_step_contacts_;
+  // Only the contacts of steps whose rows are written, so that offset's last row always counts the contact
+  // rows (a step's contacts are handed over before its row; a run stopped in between drops them).
+  const std::uint64_t m = static_cast<std::uint64_t>(pending_step_contact_offsets_.back()) - step_contacts_written_;
   h.appendRows("/vessel_contacts/step", pending_step_contact_steps_.data(), m);
   h.appendRows("/vessel_contacts/point_m", p.point_m.data(), m);
   h.appendRows("/vessel_contacts/normal", p.normal.data(), m);
@@ -609,11 +611,18 @@ void ResultWriter::appendStepContacts() {
   h.appendRows("/vessel_contacts/crushing_limited", p.crushing_limited.data(), m);
   h.appendRows("/vessel_contacts/partner", p.partner.data(), m);
   h.appendRows("/vessel_contacts/floe_id", p.floe_id.data(), m);
-  // Offsets only for the steps whose rows are written: a step's contacts may be buffered before its row.
   h.appendRows("/vessel_contacts/offset", pending_step_contact_offsets_.data(), pending_step_contact_offsets_.size());
   step_contacts_written_ += m;
-  pending_step_contacts_ = {};
-  pending_step_contact_steps_.clear();
+  auto dropFront = [](auto& v, std::uint64_t n) { v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)); };
+  dropFront(pending_step_contact_steps_, m);
+  dropFront(p.point_m, 3 * m);
+  dropFront(p.normal, 3 * m);
+  dropFront(p.normal_force_N, m);
+  dropFront(p.friction_force_N, 3 * m);
+  dropFront(p.depth_m, m);
+  dropFront(p.crushing_limited, m);
+  dropFront(p.partner, m);
+  dropFront(p.floe_id, m);
   pending_step_contact_offsets_.clear();
 }
 
