@@ -15,6 +15,7 @@
 #include "kernels/random.hpp"
 #include "kernels/types/input_error.hpp"
 #include "scenarios/simulation.hpp"
+#include "tests/scenarios/no_output.hpp"
 #include "kernels/math/constants.hpp"
 
 #include <algorithm>
@@ -26,12 +27,6 @@ using namespace icetank;
 
 namespace {
 
-SimulationOptions noOutput(std::int64_t steps) {
-  SimulationOptions o;
-  o.write_output = false;
-  o.steps = steps;
-  return o;
-}
 
 // ---- box in level ice ----
 constexpr double kBeam_m = 4.0, kLength_m = 20.0, kIceH_m = 0.4, kSigmaC_Pa = 2e6, kSpeed_mps = 0.1;
@@ -78,7 +73,7 @@ struct StepLoad {
 // Runs `steps` steps and returns the steps with ice contact.
 std::vector<StepLoad> runBox(const Scenario& sc, std::int64_t steps) {
   const double edge_m = sc.scene.ice_field.x_min_m;
-  Simulation sim(sc, noOutput(steps));
+  Simulation sim(sc, test::noOutput(steps));
   std::vector<StepLoad> out;
   for (std::int64_t k = 0; k < steps; ++k) {
     const double bow_m = sim.world().vesselBody()->position_m.x() + 0.5 * kLength_m;
@@ -99,7 +94,7 @@ double sheetGamma(const Scenario& sc, std::size_t sheet_body, std::int64_t step)
 }
 
 std::size_t sheetBody(const Scenario& sc) {
-  Simulation sim(sc, noOutput(1));
+  Simulation sim(sc, test::noOutput(1));
   REQUIRE(sim.world().level_ice.size() == 1);
   return sim.world().level_ice[0].body;
 }
@@ -265,7 +260,7 @@ TEST_CASE("level ice pushed against a sloping cone wall breaks in bending at the
   sc.scene.ice_field.y_max_m = 30;
   sc.scene.type.kind = SimulationType::Kind::Towing;
   sc.scene.type.towing.speed_mps = 0.05;
-  Simulation sim(sc, noOutput(600));
+  Simulation sim(sc, test::noOutput(600));
   REQUIRE(sim.world().level_ice.size() == 1);
 
   const double rho_w = sc.scene.fluid.density_kgpm3, g = 9.81;

@@ -7,6 +7,7 @@
 #include "kernels/runtime.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
+#include "tests/scenarios/no_output.hpp"
 #include "scenarios/vessel_control/dp_controller.hpp"
 #include "tests/scenarios/open_water_box.hpp"
 
@@ -20,19 +21,13 @@ using namespace icetank;
 
 namespace {
 using test::openWaterBox;
-SimulationOptions noOutput(std::int64_t steps) {
-  SimulationOptions o;
-  o.write_output = false;
-  o.steps = steps;
-  return o;
-}
 }  // namespace
 
 TEST_CASE("open-water towing: the joint force equals the drag law's force at steady speed", "[scenarios][towing]") {
   Scenario sc = openWaterBox();
   sc.scene.type.kind = SimulationType::Kind::Towing;
   sc.scene.type.towing.speed_mps = 1.5;
-  Simulation sim(sc, noOutput(400));
+  Simulation sim(sc, test::noOutput(400));
   sim.run();
   const double rho = sc.scene.fluid.density_kgpm3, v = 1.5, L = 100, B = 20, T = 8;
   // Drag law of the fluid model: F = 1/2 rho v^2 (C_d A_proj + C_s A_wetted); the front face meets the flow.
@@ -58,7 +53,7 @@ TEST_CASE("DP in open water under a constant current holds position and heading"
   dp.ki = {2e2, 2e2, 1.7e5};
   dp.max_thrust = {2e6, 2e6, 2e9};
   dp.reference_filter_period_s = 60;
-  Simulation sim(sc, noOutput(6000));
+  Simulation sim(sc, test::noOutput(6000));
   sim.run();
   const StepRecord& r = sim.lastRecord();
   const double length_m = 100;
@@ -78,7 +73,7 @@ TEST_CASE("DP follows a set-point step without overshoot above 20 %", "[scenario
   dp.ki = {2e2, 2e2, 1.7e5};
   dp.max_thrust = {2e6, 2e6, 2e9};
   dp.reference_filter_period_s = 60;
-  Simulation sim(sc, noOutput(6000));
+  Simulation sim(sc, test::noOutput(6000));
   double max_x = 0;
   for (int k = 0; k < 6000; ++k) {
     sim.step();
@@ -104,7 +99,7 @@ TEST_CASE("mooring: the static offset under a constant force matches the spread'
   }
   // Linear springs along x and y: K_xx = 2 k + 2 T0 / R (the transverse lines add their geometric stiffness).
   const double K = 2 * k + 2 * T0 / R, F = 5e4;
-  Simulation sim(sc, noOutput(3000));
+  Simulation sim(sc, test::noOutput(3000));
   ThrustCommand push;
   push.surge_N = F;
   sim.setThrust(push);
@@ -128,7 +123,7 @@ TEST_CASE("every built-in scenario validates and runs a few steps", "[scenarios]
   for (const BuiltinScenario& b : builtinScenarios()) {
     INFO(b.name);
     const Scenario sc = loadScenario(b.name);
-    Simulation sim(sc, noOutput(3));
+    Simulation sim(sc, test::noOutput(3));
     sim.run();
     CHECK(sim.stepsDone() == 3);
     CHECK(std::isfinite(sim.lastRecord().kinetic_energy_J));

@@ -8,20 +8,12 @@
 #include "kernels/world/world_validation.hpp"
 #include "scenarios/builtin.hpp"
 #include "scenarios/simulation.hpp"
+#include "tests/scenarios/no_output.hpp"
 
 #include <limits>
 
 using namespace icetank;
 using Catch::Matchers::Contains;
-
-namespace {
-SimulationOptions quiet(std::int64_t steps) {
-  SimulationOptions o;
-  o.write_output = false;
-  o.steps = steps;
-  return o;
-}
-}  // namespace
 
 namespace {
 // The sanitizer build cannot run CGAL's regular Booleans (a UBSan vptr report inside CGAL 5.5,
@@ -46,14 +38,14 @@ TEST_CASE("the built-in scenarios pass the World validation pass", "[scenarios][
     INFO(name);
     Scenario sc = loadScenario(name);
     if (!kCgalBooleansRun) sc.scene.ice.breakable = false;
-    Simulation sim(sc, quiet(20));
+    Simulation sim(sc, test::noOutput(20));
     REQUIRE_NOTHROW(sim.run());   // validated after each stage where kValidationBuild
     CHECK_NOTHROW(validateWorld(sim.world(), "the last step"));
   }
 }
 
 TEST_CASE("a step from a broken World stops after the first stage in a validation build", "[scenarios][validation]") {
-  Simulation sim(loadScenario("default"), quiet(5));
+  Simulation sim(loadScenario("default"), test::noOutput(5));
   REQUIRE(sim.world().floes.size() >= 2);
   sim.world().floes.id(1) = sim.world().floes.id(0);   // a duplicate id: changes no dynamics
   if constexpr (kValidationBuild) {
@@ -65,7 +57,7 @@ TEST_CASE("a step from a broken World stops after the first stage in a validatio
 
 TEST_CASE("a NaN velocity is caught after the stage that follows it in a validation build", "[scenarios][validation]") {
   if constexpr (!kValidationBuild) return;   // Release: the divergence guard would report it at the step's end
-  Simulation sim(loadScenario("default"), quiet(5));
+  Simulation sim(loadScenario("default"), test::noOutput(5));
   sim.world().floes.velocity_mps(0, 0) = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH(sim.step(), Contains("after stage 'external_loads'") && Contains("velocity_mps is not finite"));
 }
