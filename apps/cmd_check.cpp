@@ -6,8 +6,8 @@
 #include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/scene_builder.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/scene/scene_builder.hpp"
 
 #include <iostream>
 #include <sstream>

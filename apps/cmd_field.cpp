@@ -7,7 +7,7 @@
 #include "kernels/types/input_error.hpp"
 #include "kernels/types/scenario.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/builtin.hpp"
+#include "scenarios/scene/builtin.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 
 #include <iostream>

@@ -1,8 +1,8 @@
 // icetank mesh hull TYPE [--name value ...] --out PREFIX: writes PREFIX_fluid.obj and PREFIX_collision.obj of a
-// parametric hull (scenarios/hulls.hpp) and prints its volumes and the collision pieces' excess volume.
+// parametric hull (scenarios/scene/hulls.hpp) and prints its volumes and the collision pieces' excess volume.
 #include "apps/cli_values.hpp"
 #include "apps/commands.hpp"
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene/hulls.hpp"
 
 #include <cstdio>
 #include <iostream>

@@ -5,9 +5,9 @@
 #include "apps/progress_line.hpp"
 #include "kernels/types/input_error.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
-#include "scenarios/simulation_checkpoint.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
+#include "scenarios/step/simulation_checkpoint.hpp"
 #include "solver/contact_solver.hpp"
 
 #include <chrono>

@@ -5,7 +5,7 @@
 #include "collision/broad_phase.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 
 #include <algorithm>
 #include <chrono>

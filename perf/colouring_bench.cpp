@@ -3,7 +3,7 @@
 //
 //   colouring_bench [floes=50000] [repeats=10]
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 #include "solver/contact_solver.hpp"
 #include "solver/detail/neighbour_contacts.hpp"
 

@@ -5,7 +5,7 @@
 #include "kernels/fluid_forces.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene/hulls.hpp"
 
 #include <chrono>
 #include <cmath>

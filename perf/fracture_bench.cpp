@@ -9,7 +9,7 @@
 #include "kernels/types/scenario.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_fracture_scene.hpp"
+#include "scenarios/bench/bench_fracture_scene.hpp"
 
 #include <algorithm>
 #include <chrono>

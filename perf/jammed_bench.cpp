@@ -14,15 +14,15 @@
 // --from-floes starts from such a file (the same scene otherwise) instead of generating and jamming.
 // --callgrind: wraps only the K timed steps at 1 thread in CALLGRIND_TOGGLE_COLLECT (run under
 // `valgrind --tool=callgrind --collect-atstart=no`) and skips the 2-thread run. --box-hull: the drillship's
-// hull replaced by a box of its size (scenarios/bench_jammed_scene.hpp), the scene that runs under valgrind.
+// hull replaced by a box of its size (scenarios/bench/bench_jammed_scene.hpp), the scene that runs under valgrind.
 // --checkpoint-out FILE keeps the jammed state (a checkpoint of this scene); --from-checkpoint FILE times from
 // it without jamming (the same --floes and --box-hull; under valgrind this is the way in: a jammed pack
 // overlaps by the solver's penetration and rafted floes, which a floe file refuses).
 #include "io/floe_file.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_jammed_scene.hpp"
-#include "scenarios/simulation.hpp"
-#include "scenarios/simulation_checkpoint.hpp"
+#include "scenarios/bench/bench_jammed_scene.hpp"
+#include "scenarios/step/simulation.hpp"
+#include "scenarios/step/simulation_checkpoint.hpp"
 
 #include <valgrind/callgrind.h>
 

@@ -8,7 +8,7 @@
 #include "collision/narrow_phase.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 
 #include <chrono>
 #include <cstdio>

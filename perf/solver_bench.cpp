@@ -6,7 +6,7 @@
 // Contacts come from overlapping bounding circles (solver/detail/neighbour_contacts.hpp): the constraint
 // graph of a real field without the cost of the narrow phase.
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 #include "solver/contact_solver.hpp"
 #include "solver/detail/neighbour_contacts.hpp"
 

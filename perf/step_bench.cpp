@@ -5,8 +5,8 @@
 //   step_bench SCENARIO|NAME [--steps N] [--threads T] [--warmup W] [--fixed-iterations N]
 //   (--fixed-iterations N: the solver at N fixed iterations, the set-up before error control, as a baseline)
 #include "kernels/runtime.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <sys/resource.h>
 

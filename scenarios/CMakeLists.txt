@@ -1,5 +1,9 @@
-# scenarios/: ice fields, parametric hulls, ready-made scenes, and the simulation that assembles a scene
-# from a scenario and steps it. Each concept appends its sources below.
+# scenarios/: from a scenario to a stepped simulation, one folder per role (docs/architecture.md):
+#   scene/, icefield/  scene assembly: built-in scenarios (xml/), hulls, ice-field generators, the World builder
+#   step/              the step driver (Simulation: the stages in order), its checkpoints and contact rows
+#   vessel_control/    the vessel's own loads during a step (carriage, DP, mooring)
+#   bench/, sweep/     tooling: benchmark fixtures (perf/, gate, tests) and parameter sweeps (sweeps/)
+# Each concept appends its sources below.
 set(ICETANK_SCENARIO_XML
   ${CMAKE_CURRENT_SOURCE_DIR}/xml/default.xml
   ${CMAKE_CURRENT_SOURCE_DIR}/xml/dp_fullscale.xml
@@ -15,22 +19,22 @@ add_custom_command(OUTPUT ${_embed}
   COMMENT "Embedding built-in scenarios" VERBATIM)
 
 add_library(icetank_scenarios STATIC
-  builtin.cpp
+  scene/builtin.cpp
   ${_embed}
-  vessel_contact_output.cpp
+  step/vessel_contact_output.cpp
   vessel_control/carriage.cpp
   vessel_control/dp_controller.cpp
   vessel_control/mooring.cpp
-  reference_speed.cpp
-  scene_builder.cpp
-  simulation.cpp
-  simulation_checkpoint.cpp
+  scene/reference_speed.cpp
+  scene/scene_builder.cpp
+  step/simulation.cpp
+  step/simulation_checkpoint.cpp
 )
 target_link_libraries(icetank_scenarios PUBLIC icetank_io icetank_fracture CGAL::CGAL PRIVATE icetank_warnings)
 # Parametric hull meshes (fluid mesh + convex collision pieces).
-target_sources(icetank_scenarios PRIVATE hulls.cpp)
+target_sources(icetank_scenarios PRIVATE scene/hulls.cpp)
 # The fracture benchmark scene (perf/fracture_bench, perf/gate).
-target_sources(icetank_scenarios PRIVATE bench_fracture_scene.cpp)
+target_sources(icetank_scenarios PRIVATE bench/bench_fracture_scene.cpp)
 # Ice field generation (Metrikin Sec. 4.3): level, paper random, grid, size-distributed, dense, file.
 target_sources(icetank_scenarios PRIVATE
   icefield/ice_field.cpp icefield/field_validation.cpp icefield/field_stats.cpp icefield/field_svg.cpp
@@ -40,7 +44,7 @@ target_sources(icetank_scenarios PRIVATE
   icefield/spatial_order.cpp icefield/floe_rules.cpp icefield/floe_list_validation.cpp)
 # Benchmark scenes (perf/ drivers and collision tests): its own small target so that users of these scenes
 # need not build the whole scenario library; icetank_scenarios re-exports it.
-add_library(icetank_bench_scenes STATIC bench_scenes.cpp)
+add_library(icetank_bench_scenes STATIC bench/bench_scenes.cpp)
 target_link_libraries(icetank_bench_scenes PUBLIC icetank_kernels PRIVATE icetank_warnings)
 target_link_libraries(icetank_scenarios PUBLIC icetank_bench_scenes)
 # Parameter sweeps (scenarios/sweep): its own library, MPI optional.

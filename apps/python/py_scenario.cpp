@@ -5,9 +5,9 @@
 
 #include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/scene_builder.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/scene/scene_builder.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <pybind11/stl.h>
 

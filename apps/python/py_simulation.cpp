@@ -5,8 +5,8 @@
 
 #include "kernels/math/orientation.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/simulation.hpp"
-#include "scenarios/simulation_checkpoint.hpp"
+#include "scenarios/step/simulation.hpp"
+#include "scenarios/step/simulation_checkpoint.hpp"
 #include "solver/contact_solver.hpp"
 
 #include <pybind11/functional.h>

@@ -20,7 +20,7 @@ void readVessel(XmlElement& e, VesselSpec& v, const std::string& base_dir) {
                                          {"wigley", std::string("wigley")}, {"cylinder", std::string("cylinder")},
                                          {"cone", std::string("cone")}});
     // The hull parameters (length_m, beam_m, n_segments, ...) are checked by name by the hull generator
-    // (scenarios/hulls.hpp, makeHullByName); here they must be numbers.
+    // (scenarios/scene/hulls.hpp, makeHullByName); here they must be numbers.
     v.builtin_parameters = h->remainingNumericAttributes(anyValue());
     h->finish();
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The stages of one time step (Metrikin 2014 Fig. 16), defined once: scenarios/simulation.cpp runs them in
+// The stages of one time step (Metrikin 2014 Fig. 16), defined once: scenarios/step/simulation.cpp runs them in
 // this order, StepRecord times them, the writers name their timing channels after them (/timings/NAME_s),
 // the console and perf/ print them. Adding a stage: a name here before kStageCount, its block in
 // Simulation::step() (docs/architecture.md, "How to add a stage"); every array follows kStageCount.

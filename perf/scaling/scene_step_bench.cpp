@@ -16,9 +16,9 @@
 // perf/RESULTS.md).
 #include "io/floe_file.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/bench_scenes.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>

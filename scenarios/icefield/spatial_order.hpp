@@ -8,7 +8,7 @@
 // neighbours next to each other in memory; ids are assigned on append, so the buffers' "ids grow with
 // index" invariant holds. The generators' own output order (largest first for the paper's algorithm, the
 // grid order, ...) is kept by generateIceField and `icetank field`; floes read from a file keep the file's
-// order in the world too (scenarios/scene_builder.cpp).
+// order in the world too (scenarios/scene/scene_builder.cpp).
 #include "kernels/world/floes.hpp"
 
 #include <cstdint>

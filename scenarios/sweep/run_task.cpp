@@ -3,7 +3,7 @@
 
 #include "kernels/types/input_error.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include "kernels/types/input_error.hpp"
 #include "io/input_file.hpp"
 #include "kernels/types/scenario.hpp"
-#include "scenarios/builtin.hpp"
+#include "scenarios/scene/builtin.hpp"
 
 #include <pugixml.hpp>
 

@@ -34,7 +34,7 @@ struct SweepDescription {
   std::string file;                  // the sweep file as given ("" for text read from memory)
   std::string base;                  // <base> as written
   std::string base_path;             // resolved file path, or the built-in scenario's name
-  bool base_builtin = false;         // base names a built-in scenario (scenarios/builtin.hpp)
+  bool base_builtin = false;         // base names a built-in scenario (scenarios/scene/builtin.hpp)
   std::vector<SweepParameter> parameters;   // document order; grid order: the first varies slowest
   enum class Combine { Grid, Zip } combine = Combine::Grid;
   // Scenario: every run keeps the scenario's seed; Fixed: all runs get `seed_base`; BasePlusIndex: run i

@@ -3,7 +3,7 @@
 
 #include "kernels/types/input_error.hpp"
 #include "kernels/random.hpp"
-#include "scenarios/builtin.hpp"
+#include "scenarios/scene/builtin.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -4,7 +4,7 @@
 
 #include "io/hdf5_file.hpp"
 #include "io/result_reader.hpp"
-#include "scenarios/builtin.hpp"
+#include "scenarios/scene/builtin.hpp"
 #include "scenarios/sweep/run_task.hpp"
 
 #include <algorithm>

@@ -7,7 +7,7 @@
 #include "collision/contact_cache.hpp"
 #include "collision/narrow_phase.hpp"
 #include "kernels/random.hpp"
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 
 #include <map>
 #include <tuple>

@@ -8,8 +8,8 @@
 
 #include "fracture/level_ice_resistance.hpp"
 #include "level_icebreaker_hull.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <cmath>
 

@@ -10,8 +10,8 @@
 #include "kernels/geometry/polygon.hpp"
 #include "level_icebreaker_hull.hpp"
 #include "kernels/geometry/triangle_mesh.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>

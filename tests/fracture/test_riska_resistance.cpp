@@ -29,7 +29,7 @@ TEST_CASE("Riska's speed term is in the same unit as its constant term (the brac
 
 TEST_CASE("Riska's resistance of the level_icebreaker hull matches a hand evaluation", "[fracture][riska]") {
   // docs/validation.md's hull: L 100, B 20, T 7 m, phi1 25 deg, alpha 30 deg; bow = the waterline entrance
-  // (B/2) / tan(alpha) = 17.32 m, parallel midbody L - L_bow - 15 m of stern taper (scenarios/hulls.hpp).
+  // (B/2) / tan(alpha) = 17.32 m, parallel midbody L - L_bow - 15 m of stern taper (scenarios/scene/hulls.hpp).
   // Oracle: a separate Python evaluation of PHYSICS.md §4.
   RiskaHull hull;
   hull.stem_angle_deg = 25;

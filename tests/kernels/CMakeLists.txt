@@ -1,5 +1,5 @@
 icetank_add_test_suite(test_kernels
-  SOURCES test_orientation.cpp test_floe_buffers.cpp test_world_validation.cpp
+  SOURCES test_orientation.cpp test_floe_buffers.cpp test_world_validation.cpp test_world_state.cpp
   LIBS icetank_kernels)
 icetank_add_test_suite(test_mass_properties SOURCES test_mass_properties.cpp LIBS icetank_kernels)
 icetank_add_test_suite(test_fluid SOURCES test_fluid_forces.cpp test_fluid_dynamics.cpp LIBS icetank_kernels)

@@ -1,6 +1,6 @@
 #pragma once
 // Options of a scenario-suite run that writes no files: `steps` steps, the rest at their defaults.
-#include "scenarios/simulation.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <cstdint>
 

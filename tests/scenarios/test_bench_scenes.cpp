@@ -5,8 +5,8 @@
 
 #include "kernels/geometry/polygon.hpp"
 #include "fracture/plate_formulas.hpp"
-#include "scenarios/bench_fracture_scene.hpp"
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_fracture_scene.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 
 #include <algorithm>
 #include <memory>

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include "collision/broad_phase.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/scene_builder.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/scene/scene_builder.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <vector>
 

@@ -4,7 +4,7 @@
 // paper's simulator, F = -m v / dt, to show what the braking removes.
 #include <catch2/catch.hpp>
 
-#include "scenarios/simulation.hpp"
+#include "scenarios/step/simulation.hpp"
 #include "scenarios/vessel_control/carriage.hpp"
 #include "tests/scenarios/open_water_box.hpp"
 

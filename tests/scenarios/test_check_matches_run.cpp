@@ -5,8 +5,8 @@
 
 #include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
-#include "scenarios/scene_builder.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/scene_builder.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <string>
 #include <utility>

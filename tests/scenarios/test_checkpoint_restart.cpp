@@ -9,9 +9,9 @@
 #include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
-#include "scenarios/simulation_checkpoint.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
+#include "scenarios/step/simulation_checkpoint.hpp"
 
 #include <cstdio>
 #include <filesystem>

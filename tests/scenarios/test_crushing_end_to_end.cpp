@@ -14,7 +14,7 @@
 #include "kernels/geometry/polygon.hpp"
 #include "kernels/random.hpp"
 #include "kernels/types/input_error.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/step/simulation.hpp"
 #include "tests/scenarios/no_output.hpp"
 #include "kernels/math/constants.hpp"
 

@@ -6,7 +6,7 @@
 #include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "scenarios/icefield/floe_list_validation.hpp"
-#include "scenarios/scene_builder.hpp"
+#include "scenarios/scene/scene_builder.hpp"
 
 #include <fstream>
 #include <random>

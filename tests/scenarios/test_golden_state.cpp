@@ -9,8 +9,8 @@
 #include <catch2/catch.hpp>
 
 #include "icetank_build_info.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <cstdio>
 #include <string>

@@ -1,10 +1,10 @@
-// Parametric hulls (scenarios/hulls.hpp): closed outward fluid meshes with closed-form volumes, convex
+// Parametric hulls (scenarios/scene/hulls.hpp): closed outward fluid meshes with closed-form volumes, convex
 // collision pieces that cover them, OBJ output, and InputError for bad parameters.
 #include <catch2/catch.hpp>
 
 #include "kernels/types/input_error.hpp"
 #include "kernels/fluid_forces.hpp"
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene/hulls.hpp"
 
 #include <cmath>
 #include <cstdio>

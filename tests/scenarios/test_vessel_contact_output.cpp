@@ -1,12 +1,12 @@
-// Per-contact output of the vessel at each snapshot (scenarios/vessel_contact_output.hpp; issue 17, item 2).
+// Per-contact output of the vessel at each snapshot (scenarios/step/vessel_contact_output.hpp; issue 17, item 2).
 // Oracle: the contacts add up to the step's contact_force_N and contact_torque_Nm (the same impulses summed
 // by another path, the solver's vesselContactLoad); normals are unit, frictions orthogonal to them; every floe
 // id names a floe of the snapshot or one that broke in that very step.
 #include <catch2/catch.hpp>
 
 #include "io/hdf5_file.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <unistd.h>
 

@@ -6,8 +6,8 @@
 
 #include "kernels/assert.hpp"
 #include "kernels/world/world_validation.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 #include "tests/scenarios/no_output.hpp"
 
 #include <limits>

@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "io/hdf5_file.hpp"
-#include "scenarios/builtin.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/scene/builtin.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <pugixml.hpp>
 #include <unistd.h>

@@ -213,12 +213,12 @@ inline std::uint64_t stateHash(const World& w, const ContactBuffers& c) {
 
 }  // namespace icetank::test
 
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 #include "solver/detail/neighbour_contacts.hpp"
 
 namespace icetank::test {
 
-// A broken-ice field (scenarios/bench_scenes.hpp) drifting at 0.2 m/s onto a DYNAMIC box vessel that moves
+// A broken-ice field (scenarios/bench/bench_scenes.hpp) drifting at 0.2 m/s onto a DYNAMIC box vessel that moves
 // into it at 1 m/s; contacts from overlapping bounding circles (solver/detail/neighbour_contacts.hpp).
 inline World makeFieldScene(std::int64_t floes, std::uint64_t seed) {
   World w = makeBenchmarkField(floes, 0.75, 2, 6, 1.0, seed);

@@ -1,6 +1,6 @@
 // The hull load split (solver/hull_load_split.hpp): regions of the built-in ship hull against its design
 // geometry, and hand-made contacts whose parts are known, against the total of vesselContactLoad.
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene/hulls.hpp"
 #include "solver/hull_load_split.hpp"
 #include "solver_test_scene.hpp"
 #include "kernels/math/constants.hpp"

@@ -3,7 +3,7 @@
 // Usage: embed_dp SCENARIO.xml STEPS
 #include "io/scenario_reader.hpp"
 #include "kernels/runtime.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/step/simulation.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "scenarios/scene_builder.hpp"
+#include "scenarios/scene/scene_builder.hpp"
 #include "scenarios/icefield/spatial_order.hpp"
 
 #include "kernels/types/input_error.hpp"
@@ -7,7 +7,7 @@
 #include "kernels/fluid_forces.hpp"
 #include "kernels/mass_properties.hpp"
 #include "kernels/math/orientation.hpp"
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene/hulls.hpp"
 #include "scenarios/icefield/floe_list_validation.hpp"
 #include "scenarios/icefield/ice_field.hpp"
 

@@ -16,7 +16,7 @@
 #include "kernels/types/scenario.hpp"
 #include "kernels/types/step_record.hpp"
 #include "kernels/world/world.hpp"
-#include "scenarios/scene_builder.hpp"
+#include "scenarios/scene/scene_builder.hpp"
 #include "scenarios/vessel_control/controller.hpp"
 
 #include <chrono>
@@ -40,7 +40,7 @@ struct SimulationOptions {
   std::string output_directory;   // "" : the scenario's <output><directory> (on restart: the checkpointed run's)
   bool write_output = true;       // false: no CSV/HDF5 (tests, embedding, benchmarks)
   std::int64_t steps = -1;        // -1: the scenario's (on restart: the checkpointed run's)
-  // Continue from this checkpoint (scenarios/simulation_checkpoint.hpp). The scenario must be the one it
+  // Continue from this checkpoint (scenarios/step/simulation_checkpoint.hpp). The scenario must be the one it
   // was written for (checkpointScenario gives it); the output files of that run are continued.
   std::shared_ptr<const Checkpoint> restart;
   std::string restart_path;                 // the checkpoint's file, for messages

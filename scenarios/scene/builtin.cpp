@@ -1,4 +1,4 @@
-#include "scenarios/builtin.hpp"
+#include "scenarios/scene/builtin.hpp"
 
 #include "io/scenario_reader.hpp"
 

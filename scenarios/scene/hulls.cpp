@@ -1,4 +1,4 @@
-#include "scenarios/hulls.hpp"
+#include "scenarios/scene/hulls.hpp"
 
 #include "kernels/types/input_error.hpp"
 

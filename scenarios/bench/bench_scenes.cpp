@@ -1,4 +1,4 @@
-#include "scenarios/bench_scenes.hpp"
+#include "scenarios/bench/bench_scenes.hpp"
 
 #include "kernels/geometry/polygon.hpp"
 #include "kernels/geometry/triangle_mesh.hpp"

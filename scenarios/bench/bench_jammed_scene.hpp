@@ -3,7 +3,7 @@
 // drillship on DP in a 95 % field of 4-12 m floes, driven by a 1 m/s current and an initial drift against the
 // tank's +x wall. Built once here so that the benchmark and the gate measure the same scene.
 #include "io/scenario_reader.hpp"
-#include "scenarios/builtin.hpp"
+#include "scenarios/scene/builtin.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "scenarios/reference_speed.hpp"
+#include "scenarios/scene/reference_speed.hpp"
 
 #include <algorithm>
 #include <cmath>

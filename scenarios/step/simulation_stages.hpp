@@ -1,12 +1,12 @@
 #pragma once
-// The stage objects of a Simulation (private to scenarios/simulation*.cpp): they keep buffers and caches
-// from step to step, and what of them a checkpoint saves is listed in scenarios/simulation_checkpoint.cpp.
+// The stage objects of a Simulation (private to scenarios/step/simulation*.cpp): they keep buffers and caches
+// from step to step, and what of them a checkpoint saves is listed in scenarios/step/simulation_checkpoint.cpp.
 #include "collision/broad_phase.hpp"
 #include "collision/contact_cache.hpp"
 #include "collision/narrow_phase.hpp"
 #include "fracture/fracture.hpp"
 #include "io/result_writer.hpp"
-#include "scenarios/simulation.hpp"
+#include "scenarios/step/simulation.hpp"
 #include "scenarios/vessel_control/mooring.hpp"
 #include "solver/contact_solver.hpp"
 #include "solver/crushing_constraint.hpp"

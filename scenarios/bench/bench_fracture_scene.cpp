@@ -1,4 +1,4 @@
-#include "scenarios/bench_fracture_scene.hpp"
+#include "scenarios/bench/bench_fracture_scene.hpp"
 
 #include "fracture/plate_formulas.hpp"
 #include "kernels/random.hpp"

@@ -1,5 +1,5 @@
-// The vessel's contacts as an output record (scenarios/vessel_contact_output.hpp).
-#include "scenarios/vessel_contact_output.hpp"
+// The vessel's contacts as an output record (scenarios/step/vessel_contact_output.hpp).
+#include "scenarios/step/vessel_contact_output.hpp"
 
 #include <cmath>
 #include <limits>

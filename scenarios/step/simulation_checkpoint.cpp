@@ -1,13 +1,13 @@
 // Checkpoint and restart of a Simulation (simulation_checkpoint.hpp lists what is saved and why).
-#include "scenarios/simulation_checkpoint.hpp"
+#include "scenarios/step/simulation_checkpoint.hpp"
 
 #include "kernels/types/input_error.hpp"
 #include "io/scenario_reader.hpp"
 #include "kernels/math/fnv_hash.hpp"
 #include "kernels/runtime.hpp"
 #include "kernels/world/world_state.hpp"
-#include "scenarios/simulation.hpp"
-#include "scenarios/simulation_stages.hpp"
+#include "scenarios/step/simulation.hpp"
+#include "scenarios/step/simulation_stages.hpp"
 
 #include <array>
 #include <chrono>
