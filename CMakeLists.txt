@@ -20,6 +20,11 @@ option(ICETANK_WERROR "Treat warnings as errors" OFF)
 # ICETANK_ASSERT and the World validation pass after every stage (kernels/assert.hpp), as in a Debug build but
 # at any optimisation level; tools/sanitize.sh turns it on, so CI runs the Catch2 suites validated once.
 option(ICETANK_VALIDATE "Kernel assertions and the per-stage World validation pass in any build type" OFF)
+# Unity (jumbo) build of the libraries: batches of 8 sources share one parse of the Eigen, Kokkos, CGAL and
+# HDF5 headers, about a third less compiler time for a clean build (what CI and a first build pay; perf/
+# RESULTS.md). An edit recompiles its whole batch: -DICETANK_UNITY_BUILD=OFF for a day of small edits.
+# Every file keeps its helpers distinct from its batch mates' (one shared helper, never two with one name).
+option(ICETANK_UNITY_BUILD "Compile each library's sources in batches of 8 (faster clean builds)" ON)
 
 include(cmake/IcetankDependencies.cmake)
 include(cmake/IcetankWarnings.cmake)
@@ -50,6 +55,11 @@ add_subdirectory(solver)
 add_subdirectory(fracture)
 add_subdirectory(io)
 add_subdirectory(scenarios)
+if(ICETANK_UNITY_BUILD)
+  set_target_properties(icetank_kernels icetank_collision icetank_solver icetank_fracture icetank_io
+                        icetank_scenarios icetank_bench_scenes icetank_sweep
+                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 # Everything a program that embeds icetank links (the `icetank` command line, tests, perf, find_package users).
 add_library(icetank_library INTERFACE)
 target_link_libraries(icetank_library INTERFACE icetank_scenarios icetank_fracture icetank_solver icetank_collision

@@ -2,10 +2,10 @@
 #include "apps/cli_values.hpp"
 
 #include "io/detail/text_number.hpp"
+#include "kernels/types/input_error.hpp"
 #include "io/output_directory.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace icetank::cli {
 
@@ -23,13 +23,6 @@ bool looksWhole(const std::string& text) {
   const std::string_view s = detail::trimBlanks(text);
   const std::size_t first = !s.empty() && (s[0] == '+' || s[0] == '-') ? 1 : 0;
   return s.size() > first && s.find_first_not_of("0123456789", first) == std::string_view::npos;
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
 }
 
 [[noreturn]] void refuse(const std::string& option, const std::string& text, const std::string& problem,
@@ -75,9 +68,11 @@ std::pair<std::string, std::string> overrideOption(const std::string& option, co
 double numberOption(const std::string& option, const std::string& text, double lo, double hi, bool lo_open) {
   std::string expected = "a finite number";
   if (std::isfinite(lo) && std::isfinite(hi))
-    expected += std::string(" in ") + (lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) + "]";
-  else if (std::isfinite(lo)) expected += (lo_open ? " > " : " >= ") + formatNumber(lo);
-  else if (std::isfinite(hi)) expected += " <= " + formatNumber(hi);
+    expected += std::string(" in ") + (lo_open ? "(" : "[") + messageNumber(lo) + ", " + messageNumber(hi) + "]";
+  else if (std::isfinite(lo))
+    expected += (lo_open ? " > " : " >= ") + messageNumber(lo);
+  else if (std::isfinite(hi))
+    expected += " <= " + messageNumber(hi);
   double v = 0;
   if (!detail::parseFiniteDouble(text, v)) refuse(option, text, "is not a finite number", expected);
   if ((lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi)) refuse(option, text, "is out of range", expected);

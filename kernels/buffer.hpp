@@ -15,6 +15,13 @@ using Vec2Buffer = Kokkos::View<double* [2]>;   // x, y per item
 using Vec3Buffer = Kokkos::View<double* [3]>;   // x, y, z per item
 using QuatBuffer = Kokkos::View<double* [4]>;   // x, y, z, w per item (the paper's order, Sec. 4.1)
 
+// Grows a View (host side, between kernels) to at least n rows, with half as much again as headroom: a
+// buffer that tracks a count changing from step to step settles after a few steps and then never reallocates.
+template <class V>
+void growWithHeadroom(V& v, std::int64_t n) {
+  if (static_cast<std::int64_t>(v.extent(0)) < n) Kokkos::resize(v, static_cast<std::size_t>(n + n / 2 + 16));
+}
+
 template <class V>
 inline Eigen::Vector3d load3(const V& v, std::int64_t i) {
   return {v(i, 0), v(i, 1), v(i, 2)};

@@ -39,7 +39,7 @@ HullRegions HullRegions::fromWaterline(const HullSlicer& slicer, const RigidBody
 }
 
 namespace {
-enum Part { kSheet = 0, kPieces, kSubmerged, kLimited, kBow, kShoulder, kSide, kBottom, kParts };
+enum LoadPart { kSheet = 0, kPieces, kSubmerged, kLimited, kBow, kShoulder, kSide, kBottom, kParts };
 using Parts = std::array<Eigen::Vector3d, kParts>;
 Parts zeroParts() {
   Parts p;

@@ -16,7 +16,8 @@ case "$build" in /*) ;; *) build="$root/$build" ;; esac
 jobs="${ICETANK_BUILD_JOBS:-$(nproc)}"
 "$root/tools/install-deps.sh"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 ${ICETANK_ASAN_DEBUG_INFO:--gline-tables-only}" \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DICETANK_FUZZ=ON -DICETANK_BUILD_TESTS=OFF \
     -DICETANK_BUILD_PERF=OFF >/dev/null
 fi

@@ -15,7 +15,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/install-deps.sh"
 build="${ICETANK_ASAN_BUILD_DIR:-$root/build-asan}"
 jobs="${ICETANK_BUILD_JOBS:-$(nproc)}"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+# Line tables are all a sanitizer report needs (file:line in every frame) and cost a third of full debug
+# information's object size and link time; ICETANK_ASAN_DEBUG_INFO=-g restores variables for a debugger.
+debug_info="${ICETANK_ASAN_DEBUG_INFO:--gline-tables-only}"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug_info" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DICETANK_FUZZ=ON -DICETANK_BUILD_PERF=OFF \
   -DICETANK_VALIDATE=ON >/dev/null
 # The suites only (the shell-driven tests need the full command line and Chromium; the normal build runs them).

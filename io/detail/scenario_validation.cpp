@@ -4,18 +4,10 @@
 #include "io/scenario_reader.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace icetank {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 void validateVessel(const Scenario& sc, const std::string& file) {
   const VesselSpec& v = sc.scene.vessel;
@@ -38,13 +30,14 @@ void validateVessel(const Scenario& sc, const std::string& file) {
   const Eigen::Vector3d& x = v.initial_position_m;
   if (x.x() < 0 || x.x() > t.length_m || x.y() < -t.width_m / 2 || x.y() > t.width_m / 2)
     throw InputError(file, p + "/initial_position_m",
-                     "(" + num(x.x()) + ", " + num(x.y()) + ") is outside the tank; expected 0 <= x <= " +
-                         num(t.length_m) + " and |y| <= " + num(t.width_m / 2));
+                     "(" + messageNumber(x.x()) + ", " + messageNumber(x.y()) +
+                         ") is outside the tank; expected 0 <= x <= " + messageNumber(t.length_m) +
+                         " and |y| <= " + messageNumber(t.width_m / 2));
   // A vessel more than a tank depth above or below the water is a typo (and 1e308 overflows every load).
   if (!(std::abs(x.z()) <= t.depth_m))
     throw InputError(file, p + "/initial_position_m@z",
-                     num(x.z()) + " m is more than the tank depth " + num(t.depth_m) +
-                         " m from the water surface; expected |z| <= " + num(t.depth_m));
+                     messageNumber(x.z()) + " m is more than the tank depth " + messageNumber(t.depth_m) +
+                         " m from the water surface; expected |z| <= " + messageNumber(t.depth_m));
 }
 
 void validateType(const Scenario& sc, const std::string& file) {
@@ -77,19 +70,24 @@ void validateField(const Scenario& sc, const std::string& file) {
     throw InputError(file, p + "/floe_file", "is required for kind=\"file\"; expected the path of a floe file");
   if (f.kind == K::None || f.kind == K::File) return;
   if (!(f.x_min_m < f.x_max_m))
-    throw InputError(file, p + "/x_max_m", "x_max_m = " + num(f.x_max_m) + " <= x_min_m = " + num(f.x_min_m) +
-                                               "; expected x_min_m < x_max_m");
+    throw InputError(file, p + "/x_max_m",
+                     "x_max_m = " + messageNumber(f.x_max_m) + " <= x_min_m = " + messageNumber(f.x_min_m) +
+                         "; expected x_min_m < x_max_m");
   if (!(f.y_min_m < f.y_max_m))
-    throw InputError(file, p + "/y_max_m", "y_max_m = " + num(f.y_max_m) + " <= y_min_m = " + num(f.y_min_m) +
-                                               "; expected y_min_m < y_max_m");
+    throw InputError(file, p + "/y_max_m",
+                     "y_max_m = " + messageNumber(f.y_max_m) + " <= y_min_m = " + messageNumber(f.y_min_m) +
+                         "; expected y_min_m < y_max_m");
   if (f.x_min_m < 0 || f.x_max_m > t.length_m || f.y_min_m < -t.width_m / 2 || f.y_max_m > t.width_m / 2)
-    throw InputError(file, p, "the field region [" + num(f.x_min_m) + ", " + num(f.x_max_m) + "] x [" +
-                                  num(f.y_min_m) + ", " + num(f.y_max_m) + "] is outside the tank; expected it inside [0, " +
-                                  num(t.length_m) + "] x [" + num(-t.width_m / 2) + ", " + num(t.width_m / 2) + "]");
+    throw InputError(file, p,
+                     "the field region [" + messageNumber(f.x_min_m) + ", " + messageNumber(f.x_max_m) + "] x [" +
+                         messageNumber(f.y_min_m) + ", " + messageNumber(f.y_max_m) +
+                         "] is outside the tank; expected it inside [0, " + messageNumber(t.length_m) + "] x [" +
+                         messageNumber(-t.width_m / 2) + ", " + messageNumber(t.width_m / 2) + "]");
   if (f.kind != K::Level) {
     if (f.d_min_m > f.d_max_m)
-      throw InputError(file, p + "/d_min_m", "d_min_m = " + num(f.d_min_m) + " > d_max_m = " + num(f.d_max_m) +
-                                                 "; expected d_min_m <= d_max_m");
+      throw InputError(file, p + "/d_min_m",
+                       "d_min_m = " + messageNumber(f.d_min_m) + " > d_max_m = " + messageNumber(f.d_max_m) +
+                           "; expected d_min_m <= d_max_m");
     if (!(f.concentration > 0))
       throw InputError(file, p + "/concentration", "is 0; a broken-ice field needs a concentration in (0, 1]");
   }
@@ -101,7 +99,7 @@ void validateContact(const Scenario& sc, const std::string& file) {
     const ContactProperties& c = sc.scene.contact[k];
     if (c.kinetic_friction > c.static_friction)
       throw InputError(file, std::string("/scenario/scene/contact/") + names[k] + "/kinetic_friction",
-                       num(c.kinetic_friction) + " > static_friction " + num(c.static_friction) +
+                       messageNumber(c.kinetic_friction) + " > static_friction " + messageNumber(c.static_friction) +
                            "; expected kinetic_friction <= static_friction");
   }
 }

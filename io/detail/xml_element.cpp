@@ -6,18 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace icetank::detail {
 
 namespace {
-
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 // Text fit for a message (garbage bytes would garble the terminal).
 std::string printable(const std::string& s) {
@@ -40,9 +32,10 @@ std::string joinNames(const std::vector<std::string>& names) {
 std::string Range::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return std::string("in ") + (lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) + (hi_open ? ")" : "]");
-  if (has_lo) return (lo_open ? "> " : ">= ") + formatNumber(lo);
-  if (has_hi) return (hi_open ? "< " : "<= ") + formatNumber(hi);
+    return std::string("in ") + (lo_open ? "(" : "[") + messageNumber(lo) + ", " + messageNumber(hi) +
+           (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + messageNumber(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + messageNumber(hi);
   return "a finite number";
 }
 
@@ -121,7 +114,7 @@ bool XmlElement::number(const char* name, double& value, Range range) {
   const std::string t = e.ownText();
   double v = 0;
   if (!parseFiniteDouble(t, v)) e.fail("'" + printable(t) + "' is not a number; expected a number " + range.describe());
-  if (!range.contains(v)) e.fail(formatNumber(v) + " is out of range; expected a number " + range.describe());
+  if (!range.contains(v)) e.fail(messageNumber(v) + " is out of range; expected a number " + range.describe());
   value = v;
   return true;
 }
@@ -184,7 +177,7 @@ bool XmlElement::attrNumber(const char* name, double& value, Range range) {
   const std::string where = std::string("@") + name;
   if (!parseFiniteDouble(t, v))
     failAt(where, "'" + printable(t) + "' is not a number; expected a number " + range.describe());
-  if (!range.contains(v)) failAt(where, formatNumber(v) + " is out of range; expected a number " + range.describe());
+  if (!range.contains(v)) failAt(where, messageNumber(v) + " is out of range; expected a number " + range.describe());
   value = v;
   return true;
 }

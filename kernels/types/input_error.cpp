@@ -1,5 +1,7 @@
 #include "kernels/types/input_error.hpp"
 
+#include <sstream>
+
 namespace icetank {
 
 namespace {
@@ -12,5 +14,12 @@ std::string compose(const std::string& file, const std::string& element, const s
 
 InputError::InputError(std::string file, std::string element, const std::string& problem)
     : std::runtime_error(compose(file, element, problem)), file_(std::move(file)), element_(std::move(element)) {}
+
+std::string messageNumber(double value) {
+  std::ostringstream s;
+  s.precision(10);
+  s << value;
+  return s.str();
+}
 
 }  // namespace icetank

@@ -19,4 +19,8 @@ class InputError : public std::runtime_error {
   std::string file_, element_;
 };
 
+// A number as every input message prints it: 10 significant digits, so that a value quoted back to the user
+// reads as they wrote it (0.1, not 0.10000000000000001) and two messages about one value agree.
+std::string messageNumber(double value);
+
 }  // namespace icetank

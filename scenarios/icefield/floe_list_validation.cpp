@@ -12,20 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <sstream>
 
 namespace icetank::icefield {
 
 namespace {
 
 constexpr double kOverlapAreaTolerance = 1e-9;   // of the smaller piece: clipping noise of touching floes
-
-std::string str(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 // The convex pieces of a floe (the outline itself when it is convex).
 const std::vector<std::vector<Eigen::Vector2d>>& piecesOf(const FloeSpec& f,
@@ -69,9 +61,10 @@ void checkValues(const FloeSpec& f, const FloeListSource& src, std::size_t k, co
   for (const auto& v : f.outline_world_m)
     if (!(v.x() >= 0 && v.x() <= tank.length_m && std::abs(v.y()) <= 0.5 * tank.width_m))
       throw InputError(src.file, src.element(k),
-                       "the outline vertex (" + str(v.x()) + ", " + str(v.y()) +
-                           ") m is outside the tank; expected every vertex inside [0, " + str(tank.length_m) + "] x [" +
-                           str(-0.5 * tank.width_m) + ", " + str(0.5 * tank.width_m) + "] m (/scenario/scene/tank)");
+                       "the outline vertex (" + messageNumber(v.x()) + ", " + messageNumber(v.y()) +
+                           ") m is outside the tank; expected every vertex inside [0, " + messageNumber(tank.length_m) +
+                           "] x [" + messageNumber(-0.5 * tank.width_m) + ", " + messageNumber(0.5 * tank.width_m) +
+                           "] m (/scenario/scene/tank)");
 }
 
 }  // namespace
@@ -124,7 +117,7 @@ void validateListedFloes(const std::vector<FloeSpec>& floes, const FloeListSourc
     });
     if (hit)
       throw InputError(src.file, src.element(k),
-                       "the floe overlaps the floe of " + src.element(other) + " (by " + str(area) +
+                       "the floe overlaps the floe of " + src.element(other) + " (by " + messageNumber(area) +
                            " m^2); expected floes that do not overlap (touching is allowed)");
     grid.insert(static_cast<std::uint32_t>(k), boxes[k]);
   }
@@ -165,7 +158,7 @@ void validateFloesClearOfVessel(const std::vector<FloeSpec>& floes, const FloeLi
       const double area = overlapArea(piecesOf(f, scratch), {fp.polygon}, overlapping);
       if (overlapping)
         throw InputError(src.file, src.element(k),
-                         "the floe overlaps the vessel's collision hull (by " + str(area) +
+                         "the floe overlaps the vessel's collision hull (by " + messageNumber(area) +
                              " m^2 in plan view) at its initial position (/scenario/scene/vessel/initial_position_m); "
                              "expected floes clear of the hull: move the floe or the vessel");
     }

@@ -1,41 +1,35 @@
 // Per-floe value rules (scenarios/icefield/floe_rules.hpp).
 #include "scenarios/icefield/floe_rules.hpp"
 
+#include "kernels/types/input_error.hpp"
+
 #include <cmath>
-#include <sstream>
 
 namespace icetank::icefield {
 
-namespace {
-std::string str(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-}  // namespace
+namespace {}  // namespace
 
 std::string iceDensityProblem(double density_kgpm3, double water_density_kgpm3) {
   if (density_kgpm3 > 0 && water_density_kgpm3 > 0 && density_kgpm3 < water_density_kgpm3) return "";
-  return "ice density " + str(density_kgpm3) + " kg/m^3 must be positive and below the water density " +
-         str(water_density_kgpm3) + " kg/m^3, or the ice would not float";
+  return "ice density " + messageNumber(density_kgpm3) + " kg/m^3 must be positive and below the water density " +
+         messageNumber(water_density_kgpm3) + " kg/m^3, or the ice would not float";
 }
 
 std::string thicknessProblem(double thickness_m, const TankSpec& tank) {
   if (std::isfinite(thickness_m) && thickness_m > 0 && thickness_m <= tank.depth_m) return "";
-  return "thickness " + str(thickness_m) + " m must be positive and at most the tank depth " + str(tank.depth_m) +
-         " m (/scenario/scene/tank/depth_m)";
+  return "thickness " + messageNumber(thickness_m) + " m must be positive and at most the tank depth " +
+         messageNumber(tank.depth_m) + " m (/scenario/scene/tank/depth_m)";
 }
 
 std::string strengthProblem(double strength_Pa) {
   if (std::isfinite(strength_Pa) && strength_Pa > 0) return "";
-  return "strength " + str(strength_Pa) + " Pa must be a finite number > 0";
+  return "strength " + messageNumber(strength_Pa) + " Pa must be a finite number > 0";
 }
 
 std::string centerHeightProblem(double center_z_m, const TankSpec& tank) {
   if (std::isfinite(center_z_m) && std::abs(center_z_m) <= tank.depth_m) return "";
-  return "centre height " + str(center_z_m) + " m must lie within one tank depth (" + str(tank.depth_m) +
-         " m) of the water surface z = 0";
+  return "centre height " + messageNumber(center_z_m) + " m must lie within one tank depth (" +
+         messageNumber(tank.depth_m) + " m) of the water surface z = 0";
 }
 
 }  // namespace icetank::icefield

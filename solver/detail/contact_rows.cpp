@@ -9,12 +9,6 @@ namespace icetank::solver_detail {
 
 namespace {
 
-template <class V>
-void growTo(V& v, std::int64_t n) {
-  if (static_cast<std::int64_t>(v.extent(0)) < n)
-    Kokkos::resize(v, static_cast<std::size_t>(n + n / 2 + 16));
-}
-
 // A unit tangent orthogonal to n, from the world axis least aligned with n (continuous except where that
 // choice flips, which only re-expresses the warm-start impulse in another basis of the same plane).
 Eigen::Vector3d tangentFromNormal(const Eigen::Vector3d& n) {
@@ -29,7 +23,7 @@ Eigen::Vector3d tangentFromNormal(const Eigen::Vector3d& n) {
 void buildManifolds(const ContactBuffers& contacts, ContactRows& rows) {
   const std::int64_t n = contacts.size();
   rows.contacts = n;
-  growTo(rows.manifold_offset, n + 1);
+  growWithHeadroom(rows.manifold_offset, n + 1);
   // One serial pass: a new manifold starts wherever the body pair changes (the narrow phase writes the
   // points of one manifold consecutively, collision/contacts.hpp).
   std::int64_t m = 0;
@@ -39,19 +33,19 @@ void buildManifolds(const ContactBuffers& contacts, ContactRows& rows) {
   }
   rows.manifold_offset(m) = n;
   rows.manifolds = m;
-  growTo(rows.body_a, m);
-  growTo(rows.body_b, m);
-  growTo(rows.change_Ns, m);
-  growTo(rows.scale_Ns, m);
-  growTo(rows.ra_m, n);
-  growTo(rows.rb_m, n);
-  growTo(rows.normal_mass_kg, n);
-  growTo(rows.tangent_mass_kg, n);
-  growTo(rows.axis_mass_kg, n);
-  growTo(rows.mu, n);
-  growTo(rows.target_vn_mps, n);
-  growTo(rows.split_target_mps, n);
-  growTo(rows.pseudo_impulse_Ns, n);
+  growWithHeadroom(rows.body_a, m);
+  growWithHeadroom(rows.body_b, m);
+  growWithHeadroom(rows.change_Ns, m);
+  growWithHeadroom(rows.scale_Ns, m);
+  growWithHeadroom(rows.ra_m, n);
+  growWithHeadroom(rows.rb_m, n);
+  growWithHeadroom(rows.normal_mass_kg, n);
+  growWithHeadroom(rows.tangent_mass_kg, n);
+  growWithHeadroom(rows.axis_mass_kg, n);
+  growWithHeadroom(rows.mu, n);
+  growWithHeadroom(rows.target_vn_mps, n);
+  growWithHeadroom(rows.split_target_mps, n);
+  growWithHeadroom(rows.pseudo_impulse_Ns, n);
 }
 
 void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers& contacts, ContactRows& rows,

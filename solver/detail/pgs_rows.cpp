@@ -1,16 +1,11 @@
 #include "solver/detail/pgs_rows.hpp"
 
+#include "kernels/buffer.hpp"
 #include "kernels/parallel.hpp"
 
 namespace icetank::solver_detail {
 
 namespace {
-
-template <class V>
-void growTo(V& v, std::int64_t n) {
-  if (static_cast<std::int64_t>(v.extent(0)) < n)
-    Kokkos::resize(v, static_cast<std::size_t>(n + n / 2 + 16));   // geometric: settles after a few steps
-}
 
 void put3(double* r, int c, const Eigen::Vector3d& x) {
   r[c] = x.x();
@@ -27,8 +22,8 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   out.slots = slots;
   out.colour_begin.assign(colouring.colour_offset.begin(), colouring.colour_offset.end());
   if (out.colour_begin.empty()) out.colour_begin.push_back(0);
-  growTo(out.manifold, slots + 1);
-  growTo(out.change_scale_Ns, slots);
+  growWithHeadroom(out.manifold, slots + 1);
+  growWithHeadroom(out.change_scale_Ns, slots);
   // Count, scan, fill: slot s holds manifold order[s] (then sequential[s - coloured]).
   const std::int64_t* const order = colouring.order.data();
   const std::int64_t* const sequential = colouring.sequential.data();
@@ -47,9 +42,9 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   manifold(slots, 0) = manifold(slots, 1) = -1;
   manifold(slots, 2) = total;
   out.contacts = total;
-  growTo(out.contact, total);
-  growTo(out.row, total);
-  growTo(out.impulse_Ns, total);
+  growWithHeadroom(out.contact, total);
+  growWithHeadroom(out.row, total);
+  growWithHeadroom(out.impulse_Ns, total);
 
   const auto contact = out.contact;
   const auto row = out.row;
