@@ -38,21 +38,22 @@ void pieceBoundingSphere(const World& world, const BodyPieces& body, const Conve
 // Whether a sphere comes within `margin_m` of the box of an upright level-ice piece in the piece's body frame
 // (the sheet's pieces are world-frame polygons, so that box is axis-aligned). The sheet's convex pieces can be hundreds of metres long, so their bounding spheres
 // reach every floe along the channel; the box rejects the floes beside a long piece before the SAT does.
-bool sphereNearUprightPrism(const ConvexShape& prism, const Eigen::Vector3d& c, double r, double margin_m) {
-  double lo_x = prism.xy[0], hi_x = lo_x, lo_y = prism.xy[1], hi_y = lo_y;
-  for (int k = 1; k < prism.n; ++k) {
-    lo_x = std::min(lo_x, prism.xy[2 * k]);
-    hi_x = std::max(hi_x, prism.xy[2 * k]);
-    lo_y = std::min(lo_y, prism.xy[2 * k + 1]);
-    hi_y = std::max(hi_y, prism.xy[2 * k + 1]);
-  }
-  const Eigen::Vector3d local = prism.R.transpose() * (c - prism.p);   // the prism's body frame
+// The box's xy extent comes from NarrowPhase::sheet_boxes_, computed once per call: a floe along the
+// channel meets every piece of the sheet, so scanning each piece's vertices per pair cost O(floes x sheet
+// vertices) per step (5 % of a level-ice run, perf/RESULTS.md); the same min/max, so the same test.
+bool sphereNearUprightPrism(const NarrowPhase::SheetPieceBox& box, const Eigen::Matrix3d& R, const Eigen::Vector3d& p,
+                            double half_h_m, const Eigen::Vector3d& c, double r, double margin_m) {
+  const Eigen::Vector3d local = R.transpose() * (c - p);   // the prism's body frame
   const auto gap = [](double v, double lo, double hi) { return v < lo ? lo - v : v > hi ? v - hi : 0.0; };
-  const double dx = gap(local.x(), lo_x, hi_x), dy = gap(local.y(), lo_y, hi_y);
-  const double dz = gap(local.z(), -prism.half_h_m, prism.half_h_m);
+  const double dx = gap(local.x(), box.lo_x_m, box.hi_x_m), dy = gap(local.y(), box.lo_y_m, box.hi_y_m);
+  const double dz = gap(local.z(), -half_h_m, half_h_m);
   const double reach = r + margin_m;
   return dx * dx + dy * dy + dz * dz <= reach * reach;
 }
+
+// The sheet's pieces are built with the pose of bodyPieces (R, p of the sheet) and are upright exactly when
+// makePrismShape would say so.
+bool sheetUpright(const BodyPieces& sheet) { return sheet.R(2, 2) >= 1.0 - kUprightTolerance; }
 
 ContactPair rigidSide(BodyRole role) {
   return role == BodyRole::Wall || role == BodyRole::LevelIce ? ContactPair::IceBoundary : ContactPair::IceStructure;
@@ -102,18 +103,26 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
   const BodyPieces B = bodyPieces(world, pair.b);
   const std::uint64_t ka = stableKey(world, pair.a), kb = stableKey(world, pair.b);
   const auto kind = static_cast<std::uint8_t>(contactPairKind(world, pair.a, pair.b));
+  const SheetPieceBox* const boxes_a = A.level_ice >= 0 ? sheetBoxes(A.level_ice) : nullptr;
+  const SheetPieceBox* const boxes_b = B.level_ice >= 0 ? sheetBoxes(B.level_ice) : nullptr;
+  const bool upright_a = boxes_a && sheetUpright(A), upright_b = boxes_b && sheetUpright(B);
   for (int pa = 0; pa < A.count; ++pa) {
     const ConvexShape sa = pieceShape(A, pa);
     Eigen::Vector3d ca;
     double ra;
     pieceBoundingSphere(world, A, sa, ca, ra);
     for (int pb = 0; pb < B.count; ++pb) {
+      // A sheet piece far from A's piece is rejected by its box before its shape is built.
+      if (upright_b && !sphereNearUprightPrism(boxes_b[pb], B.R, B.p, sheetHalfThickness(world, B.level_ice), ca,
+                                               ra, kContactBreaking_m))
+        continue;
       const ConvexShape sb = pieceShape(B, pb);
-      if (B.level_ice >= 0 && sb.upright && !sphereNearUprightPrism(sb, ca, ra, kContactBreaking_m)) continue;
       Eigen::Vector3d cb;
       double rb;
       pieceBoundingSphere(world, B, sb, cb, rb);
-      if (A.level_ice >= 0 && sa.upright && !sphereNearUprightPrism(sa, cb, rb, kContactBreaking_m)) continue;
+      if (upright_a && !sphereNearUprightPrism(boxes_a[pa], A.R, A.p, sheetHalfThickness(world, A.level_ice), cb, rb,
+                                               kContactBreaking_m))
+        continue;
       const double reach = ra + rb + kContactBreaking_m;
       if ((ca - cb).squaredNorm() > reach * reach) continue;
       ++block.stats.piece_pairs;
@@ -162,8 +171,32 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
   }
 }
 
+void NarrowPhase::computeSheetBoxes(const World& world) {
+  sheet_box_offset_.assign(1, 0);
+  sheet_boxes_.clear();
+  for (const LevelIce& sheet : world.level_ice) {
+    for (const Polygon2& poly : sheet.convex_pieces_m) {
+      // Pieces are world-frame polygons (body_pieces.hpp), so their body-frame box is their xy box.
+      SheetPieceBox box{poly[0].x(), poly[0].x(), poly[0].y(), poly[0].y()};
+      for (std::size_t k = 1; k < poly.size(); ++k) {
+        box.lo_x_m = std::min(box.lo_x_m, poly[k].x());
+        box.hi_x_m = std::max(box.hi_x_m, poly[k].x());
+        box.lo_y_m = std::min(box.lo_y_m, poly[k].y());
+        box.hi_y_m = std::max(box.hi_y_m, poly[k].y());
+      }
+      sheet_boxes_.push_back(box);
+    }
+    sheet_box_offset_.push_back(sheet_boxes_.size());
+  }
+}
+
+double NarrowPhase::sheetHalfThickness(const World& world, int level_ice) {
+  return 0.5 * world.level_ice[static_cast<std::size_t>(level_ice)].thickness_m;
+}
+
 void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair>& pairs, ContactBuffers& out,
                                   const ContactCache* warm) {
+  computeSheetBoxes(world);
   const Index n_pairs = static_cast<Index>(pairs.size());
   const Index n_blocks = (n_pairs + kPairsPerBlock - 1) / kPairsPerBlock;
   if (static_cast<Index>(blocks_.size()) < n_blocks) blocks_.resize(static_cast<std::size_t>(n_blocks));

@@ -50,6 +50,11 @@ class NarrowPhase {
     std::int64_t warm_started = 0;      // contacts that found impulses in the cache
   };
 
+  // The xy box of one convex piece of a level-ice sheet [m] (its body frame is the world's xy).
+  struct SheetPieceBox {
+    double lo_x_m, hi_x_m, lo_y_m, hi_y_m;
+  };
+
   NarrowPhase() = default;
   explicit NarrowPhase(const Options& options) : options_(options) {}
 
@@ -100,8 +105,18 @@ class NarrowPhase {
   void processPair(const World& world, const BodyPair& pair, Block& block, std::size_t& axis_cursor) const;
   const AxisEntry* findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces, std::size_t& cursor) const;
 
+  // Boxes of every sheet's convex pieces, sheet k's at sheet_box_offset_[k] (recomputed per call: fracture
+  // changes the pieces between steps; O(sheet vertices)).
+  void computeSheetBoxes(const World& world);
+  const SheetPieceBox* sheetBoxes(int level_ice) const {
+    return sheet_boxes_.data() + sheet_box_offset_[static_cast<std::size_t>(level_ice)];
+  }
+  static double sheetHalfThickness(const World& world, int level_ice);
+
   Options options_;
   Stats stats_;
+  std::vector<SheetPieceBox> sheet_boxes_;
+  std::vector<std::size_t> sheet_box_offset_;
   std::vector<Block> blocks_;
   std::vector<std::int64_t> block_rows_, block_manifolds_, block_warm_, block_axes_;
   std::vector<AxisEntry> axis_cache_;

@@ -79,16 +79,29 @@ SatResult satQuery(const ConvexShape& A, const ConvexShape& B, const Eigen::Vect
   int best_ea = -1, best_eb = -1;
   Eigen::Vector3d best_edge_n = Eigen::Vector3d::UnitZ();
   const int na = axisEdgeCount(A), nb = axisEdgeCount(B);
+  // B's world edge directions and their squared lengths, once per query instead of once per edge of A (the
+  // same products, so the same bits); a piece with more axis edges than the buffer recomputes them.
+  constexpr int kCachedEdges = 64;
+  Eigen::Vector3d db_world[kCachedEdges];
+  double db_len2_m2[kCachedEdges];
+  const bool cached = nb <= kCachedEdges;
+  if (cached) {
+    for (int j = 0; j < nb; ++j) {
+      db_world[j] = edgeDirectionWorld(B, axisEdge(B, j));
+      db_len2_m2[j] = db_world[j].squaredNorm();
+    }
+  }
   for (int i = 0; i < na; ++i) {
     const int ea = axisEdge(A, i);
     const Eigen::Vector3d da = edgeDirectionWorld(A, ea);
     const double la2 = da.squaredNorm();
     for (int j = 0; j < nb; ++j) {
       const int eb = axisEdge(B, j);
-      const Eigen::Vector3d db = edgeDirectionWorld(B, eb);
+      const Eigen::Vector3d db = cached ? db_world[j] : edgeDirectionWorld(B, eb);
       Eigen::Vector3d c = da.cross(db);
       const double c2 = c.squaredNorm();
-      if (c2 <= 1e-12 * la2 * db.squaredNorm()) continue;   // parallel edges: a face axis covers them
+      const double lb2 = cached ? db_len2_m2[j] : db.squaredNorm();
+      if (c2 <= 1e-12 * la2 * lb2) continue;   // parallel edges: a face axis covers them
       c /= std::sqrt(c2);
       ++r.axes_tested;
       project(A, c, alo, ahi);
