@@ -41,9 +41,9 @@ void pieceBoundingSphere(const World& world, const BodyPieces& body, const Conve
 // The box's xy extent comes from NarrowPhase::sheet_boxes_, computed once per call: a floe along the
 // channel meets every piece of the sheet, so scanning each piece's vertices per pair cost O(floes x sheet
 // vertices) per step (5 % of a level-ice run, perf/RESULTS.md); the same min/max, so the same test.
-bool sphereNearUprightPrism(const NarrowPhase::SheetPieceBox& box, const Eigen::Matrix3d& R, const Eigen::Vector3d& p,
-                            double half_h_m, const Eigen::Vector3d& c, double r, double margin_m) {
-  const Eigen::Vector3d local = R.transpose() * (c - p);   // the prism's body frame
+// `local`: the sphere's centre in the sheet's body frame, R^T (c - p), computed once for all pieces of a sheet.
+bool sphereNearUprightPrism(const NarrowPhase::SheetPieceBox& box, double half_h_m, const Eigen::Vector3d& local,
+                            double r, double margin_m) {
   const auto gap = [](double v, double lo, double hi) { return v < lo ? lo - v : v > hi ? v - hi : 0.0; };
   const double dx = gap(local.x(), box.lo_x_m, box.hi_x_m), dy = gap(local.y(), box.lo_y_m, box.hi_y_m);
   const double dz = gap(local.z(), -half_h_m, half_h_m);
@@ -106,22 +106,25 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
   const SheetPieceBox* const boxes_a = A.level_ice >= 0 ? sheetBoxes(A.level_ice) : nullptr;
   const SheetPieceBox* const boxes_b = B.level_ice >= 0 ? sheetBoxes(B.level_ice) : nullptr;
   const bool upright_a = boxes_a && sheetUpright(A), upright_b = boxes_b && sheetUpright(B);
+  const double half_h_a = boxes_a ? sheetHalfThickness(world, A.level_ice) : 0.0;
+  const double half_h_b = boxes_b ? sheetHalfThickness(world, B.level_ice) : 0.0;
   for (int pa = 0; pa < A.count; ++pa) {
     const ConvexShape sa = pieceShape(A, pa);
     Eigen::Vector3d ca;
     double ra;
     pieceBoundingSphere(world, A, sa, ca, ra);
+    // A's sphere in B's sheet frame: the same for every piece of the sheet.
+    const Eigen::Vector3d ca_in_b = upright_b ? Eigen::Vector3d(B.R.transpose() * (ca - B.p)) : Eigen::Vector3d::Zero();
     for (int pb = 0; pb < B.count; ++pb) {
       // A sheet piece far from A's piece is rejected by its box before its shape is built.
-      if (upright_b && !sphereNearUprightPrism(boxes_b[pb], B.R, B.p, sheetHalfThickness(world, B.level_ice), ca,
-                                               ra, kContactBreaking_m))
-        continue;
+      if (upright_b && !sphereNearUprightPrism(boxes_b[pb], half_h_b, ca_in_b, ra, kContactBreaking_m)) continue;
       const ConvexShape sb = pieceShape(B, pb);
       Eigen::Vector3d cb;
       double rb;
       pieceBoundingSphere(world, B, sb, cb, rb);
-      if (upright_a && !sphereNearUprightPrism(boxes_a[pa], A.R, A.p, sheetHalfThickness(world, A.level_ice), cb, rb,
-                                               kContactBreaking_m))
+      if (upright_a &&
+          !sphereNearUprightPrism(boxes_a[pa], half_h_a, Eigen::Vector3d(A.R.transpose() * (cb - A.p)), rb,
+                                  kContactBreaking_m))
         continue;
       const double reach = ra + rb + kContactBreaking_m;
       if ((ca - cb).squaredNorm() > reach * reach) continue;
