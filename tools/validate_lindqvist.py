@@ -2,7 +2,7 @@
 """Level-ice resistance of icetank towing runs against Lindqvist (1989) and Riska et al. (1997) (docs/validation.md).
 
     tools/validate_lindqvist.py ICE_SWEEP_DIR [--open-water OW_SWEEP_DIR] [--window-start 1.0]
-                                [--window-end 1.5] [--profile SECONDS] [--plot FILE.png] [--runs] [--self-test]
+                                [--window-end 1.25] [--profile SECONDS] [--plot FILE.png] [--runs] [--self-test]
     tools/validate_lindqvist.py SWEEP_DIR --spin
 
 ICE_SWEEP_DIR is the output of `icetank sweep scenarios/sweeps/lindqvist.xml` (9 cases x 3 seeds),
@@ -12,8 +12,9 @@ OW_SWEEP_DIR that of `lindqvist_open_water.xml`. For every run (run_NNNN/result.
   2. finds the steady window by a fixed rule: the bow meets the ice edge at the first step with a contact
      force (the towed hull moves only along x, so the bow's penetration into the ice is
      x_CoM(t) - x_CoM(first contact)); the window is penetration in [window-start, window-end] x L (default
-     1.0 L .. 1.5 L: the whole hull is in the broken channel, the broken ice has had one ship length to
-     reach the bottom);
+     1.0 L .. 1.25 L: the whole hull is in the broken channel, the broken ice has had one ship length to
+     reach the bottom; 0.25 L rather than 0.5 L halves the steps of the window, which are the dearest of a
+     run, for a seed-to-seed spread that grows by about sqrt 2: docs/validation.md "Steady window");
   3. averages over the window: the ice resistance R = -mean(contact_force_x) (the ice load on the hull),
      its split by partner (/timeseries/ice_load_sheet_N, _pieces_N, _submerged_N; docs/output.md) and by
      hull region (bow, shoulder, side, bottom), the share at the crushing limit, the solver's capped steps,
@@ -244,7 +245,7 @@ def main():
     ap.add_argument("ice_dir", nargs="?")
     ap.add_argument("--open-water", dest="ow_dir")
     ap.add_argument("--window-start", type=float, default=1.0, help="window start, bow penetration / L")
-    ap.add_argument("--window-end", type=float, default=1.5, help="window end, bow penetration / L")
+    ap.add_argument("--window-end", type=float, default=1.25, help="window end, bow penetration / L")
     ap.add_argument("--profile", type=float, metavar="SECONDS",
                     help="also print block means of R over SECONDS-long blocks from the first contact")
     ap.add_argument("--plot", help="PNG: simulated and Lindqvist resistance against thickness, per speed")

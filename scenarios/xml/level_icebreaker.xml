@@ -7,8 +7,8 @@
   and speeds (scenarios/sweeps/lindqvist.xml, tools/validate_lindqvist.sh).
 
   The waterline stem is 54.6 m ahead of the centre of mass, so the bow meets the ice edge (x = 120 m) after
-  5.4 m; 78 s at 2 m/s take the bow 150 m = 1.5 L into the ice: the steady window of docs/validation.md is the
-  last 0.5 L (about ten breaking cycles). Angular drag: the default quadratic "viscous" model (Sec. 5.3.1,
+  5.4 m; 78 s at 2 m/s take the bow 150 m = 1.5 L into the ice. The validation sweep (scenarios/sweeps/
+  lindqvist.xml) runs its own durations, to 1.25 L: its steady window is 1.0 .. 1.25 L (docs/validation.md). Angular drag: the default quadratic "viscous" model (Sec. 5.3.1,
   second option; C_a = 0.1), written out so that the validated set-up does not move with a default. This
   file used Catto's model while the drag was explicit: with the explicit viscous torque, small wedges
   (< 1 m^2 at h = 0.5 m) spinning against the hull made every 0.5 m run diverge within 17 s; with the
