@@ -13,8 +13,8 @@ OW_SWEEP_DIR that of `lindqvist_open_water.xml`. For every run (run_NNNN/result.
      force (the towed hull moves only along x, so the bow's penetration into the ice is
      x_CoM(t) - x_CoM(first contact)); the window is penetration in [window-start, window-end] x L (default
      1.0 L .. 1.25 L: the whole hull is in the broken channel, the broken ice has had one ship length to
-     reach the bottom; 0.25 L rather than 0.5 L halves the steps of the window, which are the dearest of a
-     run, for a seed-to-seed spread that grows by about sqrt 2: docs/validation.md "Steady window");
+     reach the bottom; ending at 1.25 L rather than 1.5 L takes the dearest third of every run's cost off, for
+     a standard error of the ensemble mean about sqrt 2 larger: docs/validation.md "Steady window");
   3. averages over the window: the ice resistance R = -mean(contact_force_x) (the ice load on the hull),
      its split by partner (/timeseries/ice_load_sheet_N, _pieces_N, _submerged_N; docs/output.md) and by
      hull region (bow, shoulder, side, bottom), the share at the crushing limit, the solver's capped steps,
