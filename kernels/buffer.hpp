@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <Kokkos_Core.hpp>
 
+#include "kernels/kernel.hpp"
+
 #include <cstdint>
 
 namespace icetank {
@@ -16,29 +18,50 @@ using Vec3Buffer = Kokkos::View<double* [3]>;   // x, y, z per item
 using QuatBuffer = Kokkos::View<double* [4]>;   // x, y, z, w per item (the paper's order, Sec. 4.1)
 
 template <class V>
-inline Eigen::Vector3d load3(const V& v, std::int64_t i) {
+ICETANK_KERNEL inline Eigen::Vector3d load3(const V& v, std::int64_t i) {
   return {v(i, 0), v(i, 1), v(i, 2)};
 }
 template <class V>
-inline void store3(const V& v, std::int64_t i, const Eigen::Vector3d& x) {
+ICETANK_KERNEL inline void store3(const V& v, std::int64_t i, const Eigen::Vector3d& x) {
   v(i, 0) = x.x();
   v(i, 1) = x.y();
   v(i, 2) = x.z();
 }
 template <class V>
-inline Eigen::Vector2d load2(const V& v, std::int64_t i) {
+ICETANK_KERNEL inline Eigen::Vector2d load2(const V& v, std::int64_t i) {
   return {v(i, 0), v(i, 1)};
 }
 template <class V>
-inline Eigen::Quaterniond loadQuat(const V& q, std::int64_t i) {
+ICETANK_KERNEL inline Eigen::Quaterniond loadQuat(const V& q, std::int64_t i) {
   return Eigen::Quaterniond(q(i, 3), q(i, 0), q(i, 1), q(i, 2));   // Eigen's constructor takes w first
 }
 template <class V>
-inline void storeQuat(const V& q, std::int64_t i, const Eigen::Quaterniond& x) {
+ICETANK_KERNEL inline void storeQuat(const V& q, std::int64_t i, const Eigen::Quaterniond& x) {
   q(i, 0) = x.x();
   q(i, 1) = x.y();
   q(i, 2) = x.z();
   q(i, 3) = x.w();
+}
+
+// Fixed-capacity output slots: the count -> scan -> fill idiom (docs/architecture.md, "Parallelism") without a
+// second pass over expensive work. Each block of a kernel writes its output into its own row of a
+// preallocated View (blocks x capacity), counts on past the row's end without writing, and a block whose
+// count exceeds the capacity runs again after the host grows the rows between launches; an exclusive scan of
+// the counts then places the blocks and a parallel copy compacts them. This returns the row capacity for the
+// next launch from the one held (`have`, 0 before the first), the largest block count of the last launch and
+// a guess for the first: grow when less than `slack` is left above the last count (not at every new
+// maximum), to last * 1.25 + slack; shrink only when more than 4 times that (a thinned field). A settled
+// field therefore neither overflows nor reallocates.
+inline std::int64_t nextSlotCapacity(std::int64_t have, std::int64_t last_max, std::int64_t first_guess,
+                                     std::int64_t slack) {
+  if (have == 0) return first_guess + slack;
+  const std::int64_t wanted = last_max + last_max / 4 + slack;
+  if (have < last_max + slack || have > 4 * wanted) return wanted;
+  return have;
+}
+// Capacity after a launch in which some block counted `max_count` items: enough for it, plus the margin.
+inline std::int64_t grownSlotCapacity(std::int64_t max_count, std::int64_t slack) {
+  return max_count + max_count / 4 + slack;
 }
 
 }  // namespace icetank

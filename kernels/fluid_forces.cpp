@@ -23,7 +23,7 @@ struct BodyFrameSetup {
   double com_height_m;             // world z of the body origin
 };
 
-BodyFrameSetup setUp(const FluidBodyState& s, const Environment& env) {
+ICETANK_KERNEL BodyFrameSetup setUp(const FluidBodyState& s, const Environment& env) {
   BodyFrameSetup b;
   b.R = s.orientation.toRotationMatrix();
   b.up_body = b.R.row(2).transpose();
@@ -36,7 +36,7 @@ BodyFrameSetup setUp(const FluidBodyState& s, const Environment& env) {
 }
 
 // Forces from the face sums (the formulas in the header comment). Sums are in the body frame.
-FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, const FluidBodyState& s,
+ICETANK_KERNEL FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, const FluidBodyState& s,
                    const Environment& env) {
   FluidLoad out;
   out.center_of_buoyancy_m = s.position_m;
@@ -82,7 +82,7 @@ FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, c
 // Face sums of a prism (top, bottom, one quad per outline edge) cut by the water plane. `vertex(k)` gives
 // outline vertex k in the body frame; the outline is CCW seen from +z.
 template <class VertexAt>
-detail::SubmergedSums clippedPrismSums(const VertexAt& vertex, int n, double thickness_m, const BodyFrameSetup& b) {
+ICETANK_KERNEL detail::SubmergedSums clippedPrismSums(const VertexAt& vertex, int n, double thickness_m, const BodyFrameSetup& b) {
   detail::SubmergedSums sums;
   const double hz = 0.5 * thickness_m;
   const Eigen::Vector3d& up = b.up_body;
@@ -115,7 +115,7 @@ detail::SubmergedSums clippedPrismSums(const VertexAt& vertex, int n, double thi
 
 // The closed form of a floating prism where it applies (kernels/detail/floating_prism.hpp), else the clip.
 template <class VertexAt>
-detail::SubmergedSums prismSums(const VertexAt& vertex, int n, double thickness_m, const detail::OutlineMoments& m,
+ICETANK_KERNEL detail::SubmergedSums prismSums(const VertexAt& vertex, int n, double thickness_m, const detail::OutlineMoments& m,
                                 const BodyFrameSetup& b, PrismFluidPath path) {
   detail::SubmergedSums sums;
   if (path == PrismFluidPath::ClosedFormWhenFloating &&
@@ -218,7 +218,7 @@ struct FloeFluidViews {
         voff(f.vertex_offset), verts(f.vertices_m), thick(f.thickness_m), area(f.area_m2), mass(f.mass_kg),
         inv_inertia(f.inv_inertia_body_perkgm2), moments(f.waterplane_moments) {}
 
-  FluidLoad load(Index i, const Environment& env, PrismFluidPath path, double implicit_drag_dt_s) const {
+  ICETANK_KERNEL FluidLoad load(Index i, const Environment& env, PrismFluidPath path, double implicit_drag_dt_s) const {
     const std::uint32_t begin = voff(i);
     const int nv = static_cast<int>(voff(i + 1) - begin);
     const auto vertex = [&](int k) { return Eigen::Vector2d(verts(begin + k, 0), verts(begin + k, 1)); };

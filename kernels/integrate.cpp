@@ -11,7 +11,7 @@
 namespace icetank {
 
 namespace {
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+ICETANK_KERNEL Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d s;
   s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
   return s;
@@ -19,7 +19,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
 
 // World-frame angular velocity after one step: implicit gyroscopic term where all three moments are finite,
 // else (an axis locked by a zero inverse moment) the plain explicit update about the free axes.
-Eigen::Vector3d angularUpdate(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega_world,
+ICETANK_KERNEL Eigen::Vector3d angularUpdate(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega_world,
                               const Eigen::Vector3d& torque_world, const Eigen::Vector3d& inv_inertia_body, double dt) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
   const Eigen::Vector3d w_body = R.transpose() * omega_world;
@@ -32,7 +32,7 @@ Eigen::Vector3d angularUpdate(const Eigen::Quaterniond& q, const Eigen::Vector3d
 }
 }  // namespace
 
-Eigen::Vector3d implicitGyroscopicStep(const Eigen::Vector3d& I, const Eigen::Vector3d& w1, const Eigen::Vector3d& tau,
+ICETANK_KERNEL Eigen::Vector3d implicitGyroscopicStep(const Eigen::Vector3d& I, const Eigen::Vector3d& w1, const Eigen::Vector3d& tau,
                                        double dt) {
   // f(w) = I (w - w1) + dt w x (I w) - dt tau; Newton from w1: w2 = w1 - J(w1)^-1 f(w1), with the Jacobian
   // J(w) = I + dt (skew(w) I - skew(I w)).
@@ -50,7 +50,7 @@ Eigen::Vector3d implicitGyroscopicStep(const Eigen::Vector3d& I, const Eigen::Ve
   return w1 - (c0 * f.x() + c1 * f.y() + c2 * f.z()) / det;
 }
 
-Eigen::Quaterniond advanceOrientation(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
+ICETANK_KERNEL Eigen::Quaterniond advanceOrientation(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
   const Eigen::Quaterniond spin(0.0, w.x(), w.y(), w.z());
   const Eigen::Quaterniond dq = spin * q;   // q_dot = 1/2 (0, w) q for a body -> world q and world-frame w
   Eigen::Quaterniond out;

@@ -14,6 +14,7 @@
 // Who moves: floes with inv_mass > 0 and Dynamic rigid bodies get new velocities; Kinematic bodies (the towing
 // carriage) and floes with inv_mass = 0 keep the velocity they were given but still move with it; Static
 // bodies never move.
+#include "kernels/kernel.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
@@ -35,11 +36,11 @@ void integrateBodyPosition(RigidBody& body, double dt_s);
 
 // One Newton step of I (w2 - w1) + dt w2 x I w2 = dt tau in the body frame: principal moments I [kg m^2],
 // body-frame angular velocity w1 [rad/s] and torque tau [N m]; returns w2 [rad/s].
-Eigen::Vector3d implicitGyroscopicStep(const Eigen::Vector3d& inertia_body_kgm2, const Eigen::Vector3d& omega_body_radps,
+ICETANK_KERNEL Eigen::Vector3d implicitGyroscopicStep(const Eigen::Vector3d& inertia_body_kgm2, const Eigen::Vector3d& omega_body_radps,
                                        const Eigen::Vector3d& torque_body_Nm, double dt_s);
 
 // q advanced by dt/2 (0, w) q with world angular velocity w [rad/s], renormalised.
-Eigen::Quaterniond advanceOrientation(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega_world_radps, double dt_s);
+ICETANK_KERNEL Eigen::Quaterniond advanceOrientation(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega_world_radps, double dt_s);
 
 // Centre height [m] of a floating slab of thickness h at rest: its draft is h rho_i / rho_w, so the centre
 // sits h/2 - h rho_i / rho_w above the water plane. Needs 0 < rho_i < rho_w (std::invalid_argument otherwise).

@@ -12,6 +12,7 @@
 // depend on the thread count and combines the block results serially, in index order. Sorts go through
 // parallelSort, whose comparator must be a strict total order (checked in validation builds).
 #include "kernels/assert.hpp"
+#include "kernels/kernel.hpp"   // ICETANK_KERNEL
 
 #include <Kokkos_Core.hpp>
 #include <tbb/blocked_range.h>
@@ -22,15 +23,6 @@
 #include <cstdint>
 #include <vector>
 
-// ICETANK_KERNEL marks a function that a kernel body calls (ICETANK_KERNEL inline double f(...)): empty on
-// the host, where TBB or a host Kokkos runs the bodies; a device backend makes it KOKKOS_FUNCTION
-// (__host__ __device__), so that the same function compiles for both (docs/architecture.md lists which
-// kernels would build unchanged).
-#if defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ENABLE_HIP) || defined(KOKKOS_ENABLE_SYCL)
-#define ICETANK_KERNEL KOKKOS_FUNCTION
-#else
-#define ICETANK_KERNEL
-#endif
 
 namespace icetank {
 

@@ -45,7 +45,7 @@ struct OutlineMoments {
 
 // One pass over the edges (Green's theorem; `vertex(k)` CCW).
 template <class VertexAt>
-OutlineMoments outlineMoments(const VertexAt& vertex, int n) {
+ICETANK_KERNEL OutlineMoments outlineMoments(const VertexAt& vertex, int n) {
   double A2 = 0, Sx6 = 0, Sy6 = 0, Ixx12 = 0, Iyy12 = 0, Ixy24 = 0, P = 0, Lx2 = 0, Ly2 = 0;
   Eigen::Vector2d p = vertex(n - 1);
   for (int k = 0; k < n; ++k) {
@@ -80,7 +80,7 @@ OutlineMoments outlineMoments(const VertexAt& vertex, int n) {
 // flow direction in the body frame (zero: no form drag). On success fills `sums` (replacing its content) and
 // returns true. What remains per edge is the depth test and the frontal area, which depends on the flow.
 template <class VertexAt>
-bool floatingPrismSums(const VertexAt& vertex, int n, double thickness_m, const OutlineMoments& m,
+ICETANK_KERNEL bool floatingPrismSums(const VertexAt& vertex, int n, double thickness_m, const OutlineMoments& m,
                        const Eigen::Vector3d& up_body, double com_height_m, const Eigen::Vector3d& flow_dir,
                        SubmergedSums& sums) {
   if (!(up_body.z() >= kFloatingPrismMinUpZ) || n < 3) return false;

@@ -13,6 +13,7 @@
 // (Sutherland-Hodgman against one half-space) and the area integrals use a signed fan from the first
 // emitted vertex, so overlapping fan triangles cancel exactly. Everything is plain inline code on Eigen
 // fixed-size types: no allocation, no virtual calls, usable inside a parallelFor body.
+#include "kernels/kernel.hpp"
 #include <Eigen/Core>
 
 #include <cmath>
@@ -28,7 +29,7 @@ struct PlanarAreaAccumulator {
   double twice_area_m2 = 0;                                  // 2 A (signed about `normal`)
   Eigen::Vector3d six_area_moment_m3 = Eigen::Vector3d::Zero();   // 2 A * 3 c: sum of a2 * (p0 + p1 + p2)
 
-  void emit(const Eigen::Vector3d& p) {
+  ICETANK_KERNEL void emit(const Eigen::Vector3d& p) {
     if (count == 0) {
       first = p;
     } else if (count >= 2) {
@@ -39,15 +40,15 @@ struct PlanarAreaAccumulator {
     prev = p;
     ++count;
   }
-  double area_m2() const { return 0.5 * twice_area_m2; }
+  ICETANK_KERNEL double area_m2() const { return 0.5 * twice_area_m2; }
   // Area centroid; only meaningful when area_m2() > 0.
-  Eigen::Vector3d centroid_m() const { return six_area_moment_m3 / (3.0 * twice_area_m2); }
+  ICETANK_KERNEL Eigen::Vector3d centroid_m() const { return six_area_moment_m3 / (3.0 * twice_area_m2); }
 };
 
 // Submerged part of one face, from its vertices p[k] and their heights z[k] above the water (world z).
 // Sutherland-Hodgman against the half-space z <= 0: vertex order is kept, so the signed fan stays exact.
 template <class PointAt, class HeightAt>
-inline PlanarAreaAccumulator clipFaceBelowWater(int n_vertices, const Eigen::Vector3d& unit_normal,
+ICETANK_KERNEL inline PlanarAreaAccumulator clipFaceBelowWater(int n_vertices, const Eigen::Vector3d& unit_normal,
                                                 const PointAt& point_at, const HeightAt& height_at) {
   PlanarAreaAccumulator acc;
   acc.normal = unit_normal;
@@ -74,7 +75,7 @@ struct SubmergedSums {
 
   // Adds one clipped face. apex_m: a point on the water plane (body frame); flow_dir: unit relative flow
   // direction in the body frame (zero vector: no form drag).
-  void addFace(const PlanarAreaAccumulator& face, const Eigen::Vector3d& apex_m, const Eigen::Vector3d& flow_dir) {
+  ICETANK_KERNEL void addFace(const PlanarAreaAccumulator& face, const Eigen::Vector3d& apex_m, const Eigen::Vector3d& flow_dir) {
     const double area = face.area_m2();
     if (!(area > 0.0)) return;
     const Eigen::Vector3d c = face.centroid_m();

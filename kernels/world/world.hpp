@@ -1,6 +1,7 @@
 #pragma once
 // Everything that is simulated: floes (SoA), rigid bodies (vessel, carriage, walls, level ice) and the
 // environment they share. Stage functions take a World& and change only what their stage owns.
+#include "kernels/kernel.hpp"
 #include "kernels/world/floes.hpp"
 #include "kernels/world/rigid_body.hpp"
 
@@ -16,10 +17,10 @@ namespace icetank {
 // starting matches contacts by stable floe id and feature id instead.
 using BodyHandle = std::uint32_t;
 inline constexpr BodyHandle kRigidBit = 0x80000000u;
-inline constexpr BodyHandle floeHandle(std::int64_t i) { return static_cast<BodyHandle>(i); }
-inline constexpr BodyHandle rigidHandle(std::size_t i) { return kRigidBit | static_cast<BodyHandle>(i); }
-inline constexpr bool isRigid(BodyHandle h) { return (h & kRigidBit) != 0; }
-inline constexpr std::uint32_t handleIndex(BodyHandle h) { return h & ~kRigidBit; }
+ICETANK_KERNEL inline constexpr BodyHandle floeHandle(std::int64_t i) { return static_cast<BodyHandle>(i); }
+ICETANK_KERNEL inline constexpr BodyHandle rigidHandle(std::size_t i) { return kRigidBit | static_cast<BodyHandle>(i); }
+ICETANK_KERNEL inline constexpr bool isRigid(BodyHandle h) { return (h & kRigidBit) != 0; }
+ICETANK_KERNEL inline constexpr std::uint32_t handleIndex(BodyHandle h) { return h & ~kRigidBit; }
 
 enum class AngularDragModel : std::uint8_t { Catto, Viscous };   // Sec. 5.3.1, the two options
 
