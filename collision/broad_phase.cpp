@@ -5,14 +5,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace icetank {
 
 namespace {
 
-// Floes per chunk of the pair search: each chunk collects its pairs in its own buffer (one pass, no count
-// pass), and the buffers are concatenated in chunk order.
+// Floes per chunk of the pair search: each chunk writes its pairs into its own slot (one pass of queries,
+// no count pass), and the slots are compacted in chunk order.
 constexpr Index kFloesPerChunk = 1024;
+// Slot size (nextSlotCapacity, kernels/buffer.hpp): the previous call's largest chunk count * 1.25 plus
+// kSlotSlack pairs; the first call guesses kFirstPairsPerFloe per floe (a packed field has about 3: six
+// neighbours, half of them with a higher index).
+constexpr std::int64_t kSlotSlack = 64;
+constexpr std::int64_t kFirstPairsPerFloe = 4;
 
 struct Bounds2 {
   double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
@@ -38,7 +44,7 @@ ICETANK_KERNEL inline float floatAbove(double x) {
 }
 
 // Pairs of one floe are found in cell order; a short insertion sort puts them in b order.
-void sortSegment(BodyPair* p, std::int64_t n) {
+ICETANK_KERNEL void sortSegment(BodyPair* p, std::int64_t n) {
   for (std::int64_t i = 1; i < n; ++i) {
     const BodyPair x = p[i];
     std::int64_t j = i - 1;
@@ -47,6 +53,86 @@ void sortSegment(BodyPair* p, std::int64_t n) {
       --j;
     }
     p[j + 1] = x;
+  }
+}
+
+// Grows a View that is rebuilt every call to hold n items (contents not kept): geometric, so a field that
+// wanders in size settles.
+template <class V>
+void growView(V& v, std::int64_t n, const char* label) {
+  if (static_cast<std::int64_t>(v.extent(0)) >= n) return;
+  v = V();   // free first
+  v = V(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), static_cast<std::size_t>(n + n / 4 + 16));
+}
+
+using Grid = BroadPhase::Grid;
+using CellEntry = BroadPhase::CellEntry;
+
+// Entries of the cells (x0..x1, iy): one contiguous range [begin, end) of g.entries. Cells of one row are
+// consecutive keys, and entries are sorted by key. The sorted table is bisected as std::lower_bound /
+// std::upper_bound would, written out for a device build.
+ICETANK_KERNEL inline void rowRange(const Grid& g, std::int64_t iy, std::int64_t x0, std::int64_t x1,
+                                    std::int64_t& begin, std::int64_t& end) {
+  const auto first = static_cast<std::uint64_t>(iy * g.nx + x0), last = static_cast<std::uint64_t>(iy * g.nx + x1);
+  if (g.dense) {
+    begin = g.cell_begin(first);
+    end = g.cell_begin(last + 1);
+    return;
+  }
+  // b: the first key >= first; e: the first key > last, from b.
+  std::int64_t b = 0, len = g.n_keys;
+  while (len > 0) {
+    const std::int64_t half = len / 2;
+    if (g.cell_keys(b + half) < first) {
+      b += half + 1;
+      len -= half + 1;
+    } else {
+      len = half;
+    }
+  }
+  std::int64_t e = b;
+  len = g.n_keys - b;
+  while (len > 0) {
+    const std::int64_t half = len / 2;
+    if (!(last < g.cell_keys(e + half))) {
+      e += half + 1;
+      len -= half + 1;
+    } else {
+      len = half;
+    }
+  }
+  begin = g.cell_key_begin(b);
+  end = g.cell_key_begin(e);
+}
+
+ICETANK_KERNEL inline std::int64_t clampCell(double x, double origin, double inv_h, std::int64_t n) {
+  const auto c = static_cast<std::int64_t>(std::floor((x - origin) * inv_h));
+  return c < 0 ? 0 : c > n - 1 ? n - 1 : c;   // std::clamp, written out for a device build
+}
+
+// Calls emit(j) for every small floe j whose AABB overlaps [qlo, qhi]; cells visited in a fixed order.
+template <class Emit>
+ICETANK_KERNEL void queryGrid(const Grid& g, const Eigen::Vector3d& qlo, const Eigen::Vector3d& qhi, const Emit& emit) {
+  if (g.n_entries == 0) return;
+  // Centres of small floes that can overlap the query box lie within half the largest extent of it.
+  const double reach = 0.5 * g.max_small_m, inv_h = 1.0 / g.cell_m;
+  if (qhi.x() + reach < g.origin_x || qhi.y() + reach < g.origin_y) return;
+  if (qlo.x() - reach > g.origin_x + static_cast<double>(g.nx) * g.cell_m ||
+      qlo.y() - reach > g.origin_y + static_cast<double>(g.ny) * g.cell_m)
+    return;
+  const std::int64_t x0 = clampCell(qlo.x() - reach, g.origin_x, inv_h, g.nx);
+  const std::int64_t x1 = clampCell(qhi.x() + reach, g.origin_x, inv_h, g.nx);
+  const std::int64_t y0 = clampCell(qlo.y() - reach, g.origin_y, inv_h, g.ny);
+  const std::int64_t y1 = clampCell(qhi.y() + reach, g.origin_y, inv_h, g.ny);
+  for (std::int64_t iy = y0; iy <= y1; ++iy) {
+    std::int64_t b, e;
+    rowRange(g, iy, x0, x1, b, e);
+    for (std::int64_t k = b; k < e; ++k) {
+      // The entry's own float box first (contiguous, in cell order); the exact test only for survivors.
+      const CellEntry& c = g.entries(k);
+      if (c.min_x > qhi.x() || qlo.x() > c.max_x || c.min_y > qhi.y() || qlo.y() > c.max_y) continue;
+      if (overlaps(qlo, qhi, load3(g.lo, c.floe), load3(g.hi, c.floe))) emit(c.floe);
+    }
   }
 }
 
@@ -102,7 +188,7 @@ void BroadPhase::chooseGrid(const World& world) {
   // Mean xy extent (ordered reduction: the same sum at any thread count), then the big-floe threshold.
   const double sum_extent = parallelReduceOrdered(
       "icetank::broad_phase::mean_extent", n, 0.0,
-      [&](Index b, Index e) {
+      [=](Index b, Index e) {
         double s = 0;
         for (Index i = b; i < e; ++i) s += std::max(hi(i, 0) - lo(i, 0), hi(i, 1) - lo(i, 1));
         return s;
@@ -110,25 +196,25 @@ void BroadPhase::chooseGrid(const World& world) {
       [](double a, double b) { return a + b; });
   const double mean_extent = n > 0 ? sum_extent / static_cast<double>(n) : 1.0;
   const double big_extent = options_.big_floe_factor * mean_extent;
-  is_big_.resize(static_cast<std::size_t>(n));
-  const auto is_big = is_big_.data();
-  parallelFor("icetank::broad_phase::classify", n, [&](Index i) {
+  growView(is_big_, n, "icetank::broad_phase::is_big");
+  const auto is_big = is_big_;
+  parallelFor("icetank::broad_phase::classify", n, [=](Index i) {
     const double ext = std::max(hi(i, 0) - lo(i, 0), hi(i, 1) - lo(i, 1));
-    is_big[i] = ext > big_extent ? 1 : 0;
+    is_big(i) = ext > big_extent ? 1 : 0;
   });
   big_.clear();
   for (Index i = 0; i < n; ++i)
-    if (is_big_[static_cast<std::size_t>(i)]) big_.push_back(static_cast<std::uint32_t>(i));
+    if (is_big(i)) big_.push_back(static_cast<std::uint32_t>(i));
 
   // Centres of all small floes overlapping a box lie within half the largest small extent of it. Cells are a
   // fraction of that extent, so a query's cell range hugs that reach (coarse cells would scan far more
   // floes than can overlap); a query scans each row of its range as one contiguous run of entries.
   const double max_small = parallelReduceOrdered(
       "icetank::broad_phase::max_extent", n, 0.0,
-      [&](Index b, Index e) {
+      [=](Index b, Index e) {
         double m = 0;
         for (Index i = b; i < e; ++i)
-          if (!is_big[i]) m = std::max(m, std::max(hi(i, 0) - lo(i, 0), hi(i, 1) - lo(i, 1)));
+          if (!is_big(i)) m = std::max(m, std::max(hi(i, 0) - lo(i, 0), hi(i, 1) - lo(i, 1)));
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
@@ -137,10 +223,10 @@ void BroadPhase::chooseGrid(const World& world) {
 
   const Bounds2 bounds = parallelReduceOrdered(
       "icetank::broad_phase::bounds", n, Bounds2{},
-      [&](Index b, Index e) {
+      [=](Index b, Index e) {
         Bounds2 r;
         for (Index i = b; i < e; ++i) {
-          if (is_big[i]) continue;
+          if (is_big(i)) continue;
           const double cx = 0.5 * (lo(i, 0) + hi(i, 0)), cy = 0.5 * (lo(i, 1) + hi(i, 1));
           r.min_x = std::min(r.min_x, cx);
           r.min_y = std::min(r.min_y, cy);
@@ -173,50 +259,78 @@ void BroadPhase::buildCells(const World& world) {
   const Index n = f.size();
   const auto lo = f.aabb_min_m;
   const auto hi = f.aabb_max_m;
-  floe_cell_.resize(static_cast<std::size_t>(n));
-  const auto cell_of = floe_cell_.data();
+  growView(floe_cell_, n, "icetank::broad_phase::floe_cell");
+  const auto cell_of = floe_cell_;
+  const auto is_big = is_big_;
   const double ox = origin_x_, oy = origin_y_, inv_h = 1.0 / cell_m_;
   const std::int64_t nx = nx_;
-  parallelFor("icetank::broad_phase::cell_keys", n, [&](Index i) {
+  parallelFor("icetank::broad_phase::cell_keys", n, [=](Index i) {
     const double cx = 0.5 * (lo(i, 0) + hi(i, 0)), cy = 0.5 * (lo(i, 1) + hi(i, 1));
     const auto ix = static_cast<std::int64_t>(std::floor((cx - ox) * inv_h));
     const auto iy = static_cast<std::int64_t>(std::floor((cy - oy) * inv_h));
-    cell_of[i] = static_cast<std::uint64_t>(iy * nx + ix);
+    cell_of(i) = static_cast<std::uint64_t>(iy * nx + ix);
   });
   const std::int64_t n_small = n - static_cast<std::int64_t>(big_.size());
-  entries_.resize(static_cast<std::size_t>(n_small));
+  growView(entries_, n_small, "icetank::broad_phase::entries");
+  n_entries_ = n_small;
+  n_keys_ = 0;
+  CellEntry* const entries = entries_.data();
   if (dense_) {
     // Counting sort by cell: O(N + cells), and floes stay in index order inside a cell.
-    const auto n_cells = static_cast<std::size_t>(nx_ * ny_);
-    cell_begin_.assign(n_cells + 1, 0);
+    const auto n_cells = static_cast<std::int64_t>(nx_ * ny_);
+    growView(cell_begin_, n_cells + 1, "icetank::broad_phase::cell_begin");
+    std::uint32_t* const begin = cell_begin_.data();
+    std::fill(begin, begin + n_cells + 1, 0u);
     for (Index i = 0; i < n; ++i)
-      if (!is_big_[static_cast<std::size_t>(i)]) ++cell_begin_[cell_of[i] + 1];
-    for (std::size_t c = 0; c < n_cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
+      if (!is_big(i)) ++begin[cell_of(i) + 1];
+    for (std::int64_t c = 0; c < n_cells; ++c) begin[c + 1] += begin[c];
     // Fill with the starts as cursors (each ends at the next cell's start), then shift them back.
     for (Index i = 0; i < n; ++i) {
-      if (is_big_[static_cast<std::size_t>(i)]) continue;
-      const std::uint64_t c = cell_of[i];
-      entries_[cell_begin_[c]++] = makeEntry(c, i, lo, hi);
+      if (is_big(i)) continue;
+      const std::uint64_t c = cell_of(i);
+      entries[begin[c]++] = makeEntry(c, i, lo, hi);
     }
-    for (std::size_t c = n_cells; c > 0; --c) cell_begin_[c] = cell_begin_[c - 1];
-    cell_begin_[0] = 0;
+    for (std::int64_t c = n_cells; c > 0; --c) begin[c] = begin[c - 1];
+    begin[0] = 0;
     return;
   }
   // Sparse grid: sort (cell, floe) keys in parallel; keys are unique, so the order is deterministic.
-  std::size_t w = 0;
+  std::int64_t w = 0;
   for (Index i = 0; i < n; ++i)
-    if (!is_big_[static_cast<std::size_t>(i)]) entries_[w++] = makeEntry(cell_of[i], i, lo, hi);
-  parallelSort("icetank::broad_phase::sort_cells", entries_.begin(), entries_.end(),
+    if (!is_big(i)) entries[w++] = makeEntry(cell_of(i), i, lo, hi);
+  parallelSort("icetank::broad_phase::sort_cells", entries, entries + n_small,
                [](const CellEntry& x, const CellEntry& y) { return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe; });
-  cell_keys_.clear();
-  cell_key_begin_.clear();
-  for (std::size_t k = 0; k < entries_.size(); ++k) {
-    if (k == 0 || entries_[k].cell != entries_[k - 1].cell) {
-      cell_keys_.push_back(entries_[k].cell);
-      cell_key_begin_.push_back(static_cast<std::int64_t>(k));
+  // At most one key per entry, plus the sentinel.
+  growView(cell_keys_, n_small, "icetank::broad_phase::cell_keys");
+  growView(cell_key_begin_, n_small + 1, "icetank::broad_phase::cell_key_begin");
+  for (std::int64_t k = 0; k < n_small; ++k) {
+    if (k == 0 || entries[k].cell != entries[k - 1].cell) {
+      cell_keys_(n_keys_) = entries[k].cell;
+      cell_key_begin_(n_keys_) = k;
+      ++n_keys_;
     }
   }
-  cell_key_begin_.push_back(static_cast<std::int64_t>(entries_.size()));
+  cell_key_begin_(n_keys_) = n_small;
+}
+
+BroadPhase::Grid BroadPhase::grid(const World& world) const {
+  Grid g;
+  g.entries = entries_;
+  g.cell_begin = cell_begin_;
+  g.cell_keys = cell_keys_;
+  g.cell_key_begin = cell_key_begin_;
+  g.lo = world.floes.aabb_min_m;
+  g.hi = world.floes.aabb_max_m;
+  g.n_entries = n_entries_;
+  g.n_keys = n_keys_;
+  g.nx = nx_;
+  g.ny = ny_;
+  g.origin_x = origin_x_;
+  g.origin_y = origin_y_;
+  g.cell_m = cell_m_;
+  g.max_small_m = max_small_m_;
+  g.dense = dense_;
+  return g;
 }
 
 template <class BoxView>
@@ -231,104 +345,103 @@ BroadPhase::CellEntry BroadPhase::makeEntry(std::uint64_t cell, std::int64_t i, 
   return e;
 }
 
-void BroadPhase::rowRange(std::int64_t iy, std::int64_t x0, std::int64_t x1, std::int64_t& begin,
-                          std::int64_t& end) const {
-  // Cells of one row are consecutive keys, and entries are sorted by key: the run is one contiguous range.
-  const auto first = static_cast<std::uint64_t>(iy * nx_ + x0), last = static_cast<std::uint64_t>(iy * nx_ + x1);
-  if (dense_) {
-    begin = cell_begin_[first];
-    end = cell_begin_[last + 1];
-    return;
-  }
-  const auto b = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), first);
-  const auto e = std::upper_bound(b, cell_keys_.end(), last);
-  begin = cell_key_begin_[static_cast<std::size_t>(b - cell_keys_.begin())];
-  end = cell_key_begin_[static_cast<std::size_t>(e - cell_keys_.begin())];
-}
-
-template <class Emit>
-void BroadPhase::queryGrid(const World& world, const Eigen::Vector3d& qlo, const Eigen::Vector3d& qhi,
-                           const Emit& emit) const {
-  if (entries_.empty()) return;
-  // References, not View copies: a copy per query would touch the Views' reference counts per floe.
-  const auto& lo = world.floes.aabb_min_m;
-  const auto& hi = world.floes.aabb_max_m;
-  // Centres of small floes that can overlap the query box lie within half the largest extent of it.
-  const double reach = 0.5 * max_small_m_, inv_h = 1.0 / cell_m_;
-  const auto clampX = [&](double x) {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x - origin_x_) * inv_h)), 0, nx_ - 1);
-  };
-  const auto clampY = [&](double y) {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((y - origin_y_) * inv_h)), 0, ny_ - 1);
-  };
-  if (qhi.x() + reach < origin_x_ || qhi.y() + reach < origin_y_) return;
-  if (qlo.x() - reach > origin_x_ + static_cast<double>(nx_) * cell_m_ ||
-      qlo.y() - reach > origin_y_ + static_cast<double>(ny_) * cell_m_)
-    return;
-  const std::int64_t x0 = clampX(qlo.x() - reach), x1 = clampX(qhi.x() + reach);
-  const std::int64_t y0 = clampY(qlo.y() - reach), y1 = clampY(qhi.y() + reach);
-  for (std::int64_t iy = y0; iy <= y1; ++iy) {
-    std::int64_t b, e;
-    rowRange(iy, x0, x1, b, e);
-    for (std::int64_t k = b; k < e; ++k) {
-      // The entry's own float box first (contiguous, in cell order); the exact test only for survivors.
-      const CellEntry& c = entries_[static_cast<std::size_t>(k)];
-      if (c.min_x > qhi.x() || qlo.x() > c.max_x || c.min_y > qhi.y() || qlo.y() > c.max_y) continue;
-      if (overlaps(qlo, qhi, load3(lo, c.floe), load3(hi, c.floe))) emit(c.floe);
-    }
-  }
-}
-
 void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   const Index n = world.floes.size();
-  const auto lo = world.floes.aabb_min_m;
-  const auto hi = world.floes.aabb_max_m;
   const Index n_chunks = (n + kFloesPerChunk - 1) / kFloesPerChunk;
-  if (static_cast<Index>(chunk_pairs_.size()) < n_chunks) chunk_pairs_.resize(static_cast<std::size_t>(n_chunks));
-  std::vector<BodyPair>* const chunks = chunk_pairs_.data();
-  const auto is_big = is_big_.data();
-  // One pass: each floe owns the pairs with higher-index partners and appends them, sorted by b, to its
-  // chunk's buffer. Floes ascend within a chunk and chunks are concatenated in order, so the result is
-  // sorted by (a, b) whatever the chunking or the thread count. The buffers keep their capacity.
-  // Not count -> scan -> fill: a count pass repeats every grid query, and measured +63 % instructions for
-  // this stage and +10 % for the whole step in the perf gate (docs/architecture.md, "Kernels and a device
-  // backend"); a device build would pay that, the host build does not.
-  parallelForBlocks("icetank::broad_phase::pairs", n, kFloesPerChunk, [&](Index begin, Index end) {
-    // Work on a local vector (its storage swapped in and out): the chunks' vector headers sit next to each
-    // other, and appending through them from two threads would share their cache lines.
-    std::vector<BodyPair> buf;
-    buf.swap(chunks[begin / kFloesPerChunk]);
-    buf.clear();
+  // Count -> scan -> fill in one pass of grid queries: every chunk writes its pairs into its own fixed-size
+  // slot (a row of chunk_slots_), counts on past the slot's end without writing, and a chunk that overflowed
+  // is re-run after the slots grow (between launches, never inside a body). Then an exclusive scan of the
+  // counts places the chunks and a parallel copy compacts them. Running every query twice (count, then fill)
+  // was measured at +63 % instructions for this stage (docs/architecture.md, "Kernels and a device backend").
+  // The slots are sized from the previous call's largest chunk, so a settled field neither overflows nor
+  // reallocates; the first call guesses kFirstPairsPerFloe pairs per floe.
+  const auto have_chunks = static_cast<Index>(chunk_slots_.extent(0));
+  const auto have_slot = static_cast<std::int64_t>(chunk_slots_.extent(1));
+  const std::int64_t first_guess = options_.first_slot_pairs >= 0 ? options_.first_slot_pairs
+                                                                  : kFirstPairsPerFloe * std::min<Index>(n, kFloesPerChunk);
+  const std::int64_t slot_pairs = nextSlotCapacity(have_slot, max_chunk_pairs_, first_guess, kSlotSlack);
+  if (have_chunks < n_chunks || slot_pairs != have_slot) {
+    chunk_slots_ = PairSlots();   // free first: the old and the new slots need not be held at once
+    chunk_slots_ = PairSlots(Kokkos::view_alloc("icetank::broad_phase::chunk_slots", Kokkos::WithoutInitializing),
+                             static_cast<std::size_t>(std::max(n_chunks, have_chunks)),
+                             static_cast<std::size_t>(slot_pairs));
+  }
+  if (static_cast<Index>(chunk_counts_.extent(0)) < n_chunks + 1)
+    chunk_counts_ = Buffer<std::int64_t>(
+        Kokkos::view_alloc("icetank::broad_phase::chunk_counts", Kokkos::WithoutInitializing),
+        static_cast<std::size_t>(n_chunks + 1));
+
+  // One chunk of floes [c * kFloesPerChunk, ...): each floe owns the pairs with higher-index partners and
+  // writes them, sorted by b, after the chunk's earlier pairs. Floes ascend within a chunk and chunks are
+  // placed in order, so the result is sorted by (a, b) whatever the chunking or the thread count.
+  // The body holds Views and numbers by value (the grid, the AABBs, the big-floe flags, the slots, the counts).
+  const Grid g = grid(world);
+  const auto is_big = is_big_;
+  const auto counts = chunk_counts_;
+  const auto runChunk = [g, is_big, counts, n](const PairSlots& slots, Index c) {
+    const Index begin = c * kFloesPerChunk;
+    const Index end = begin + kFloesPerChunk < n ? begin + kFloesPerChunk : n;
+    const auto capacity = static_cast<std::int64_t>(slots.extent(1));
+    BodyPair* const slot = &slots(c, 0);
+    std::int64_t count = 0;
     for (Index i = begin; i < end; ++i) {
-      if (is_big[i]) continue;
-      const std::size_t first = buf.size();
-      queryGrid(world, load3(lo, i), load3(hi, i), [&](std::uint32_t j) {
-        if (j > i) buf.push_back({floeHandle(i), floeHandle(j)});
+      if (is_big(i)) continue;
+      const std::int64_t first = count;
+      queryGrid(g, load3(g.lo, i), load3(g.hi, i), [&](std::uint32_t j) {
+        if (j <= i) return;
+        if (count < capacity) slot[count] = BodyPair{floeHandle(i), floeHandle(j)};
+        ++count;
       });
-      sortSegment(buf.data() + first, static_cast<std::int64_t>(buf.size() - first));
+      if (count <= capacity) sortSegment(slot + first, count - first);   // else the chunk runs again
     }
-    buf.swap(chunks[begin / kFloesPerChunk]);
-  });
-  chunk_offsets_.resize(static_cast<std::size_t>(n_chunks) + 1);
-  for (Index c = 0; c < n_chunks; ++c)
-    chunk_offsets_[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(chunks[c].size());
-  const std::int64_t total = exclusiveScanInPlace(chunk_offsets_.data(), n_chunks);
+    counts(c) = count;
+  };
+  {
+    const PairSlots slots = chunk_slots_;
+    parallelForBlocks("icetank::broad_phase::pairs", n, kFloesPerChunk,
+                      [runChunk, slots](Index begin, Index) { runChunk(slots, begin / kFloesPerChunk); });
+  }
+
+  // Overflow (rare: the field got denser than the margin): grow the slots, keeping the chunks that fitted
+  // (Kokkos::resize copies the common extents), and re-run only the chunks that did not.
+  std::int64_t max_count = 0;
+  overflowed_.clear();
+  for (Index c = 0; c < n_chunks; ++c) {
+    max_count = std::max(max_count, counts(c));
+    if (counts(c) > static_cast<std::int64_t>(chunk_slots_.extent(1))) overflowed_.push_back(c);
+  }
+  max_chunk_pairs_ = max_count;
+  if (!overflowed_.empty()) {
+    ++overflow_reruns_;
+    Kokkos::resize(chunk_slots_, chunk_slots_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_count, kSlotSlack)));
+    const PairSlots slots = chunk_slots_;
+    const Index* const rerun = overflowed_.data();
+    parallelForCoarse("icetank::broad_phase::pairs_rerun", static_cast<Index>(overflowed_.size()),
+                      [runChunk, slots, rerun](Index k) { runChunk(slots, rerun[k]); });
+  }
+
+  const std::int64_t total = exclusiveScanInPlace(counts.data(), n_chunks);
   out.resize(static_cast<std::size_t>(total));
-  const std::int64_t* const offsets = chunk_offsets_.data();
   BodyPair* const dst = out.data();
-  parallelFor("icetank::broad_phase::gather", n_chunks,
-              [&](Index c) { std::copy(chunks[c].begin(), chunks[c].end(), dst + offsets[c]); });
+  const PairSlots slots = chunk_slots_;
+  parallelFor("icetank::broad_phase::gather", n_chunks, [=](Index c) {
+    const std::int64_t offset = counts(c), count = counts(c + 1) - offset;
+    for (std::int64_t k = 0; k < count; ++k) dst[offset + k] = slots(c, k);
+  });
 }
 
 void BroadPhase::largeBodyPairs(const World& world) {
+  // Serial on the host: few big floes and rigid pieces (the rigid bodies are host structs); each queries the
+  // grid with the same kernel function as the chunks.
   extra_.clear();
+  const Grid g = grid(world);
   const auto lo = world.floes.aabb_min_m;
   const auto hi = world.floes.aabb_max_m;
   // Big floes: against the grid and against each other (few of them: brute force).
   for (std::size_t a = 0; a < big_.size(); ++a) {
     const std::uint32_t i = big_[a];
     const Eigen::Vector3d ilo = load3(lo, i), ihi = load3(hi, i);
-    queryGrid(world, ilo, ihi, [&](std::uint32_t j) {
+    queryGrid(g, ilo, ihi, [&](std::uint32_t j) {
       extra_.push_back(i < j ? BodyPair{floeHandle(i), floeHandle(j)} : BodyPair{floeHandle(j), floeHandle(i)});
     });
     for (std::size_t b = a + 1; b < big_.size(); ++b)
@@ -342,7 +455,7 @@ void BroadPhase::largeBodyPairs(const World& world) {
     const std::size_t n_pieces = rigidPieceCount(world, r);
     for (std::size_t k = 0; k < n_pieces; ++k) {
       const PieceAabb box = rigidPieceAabb(world, r, k);
-      queryGrid(world, box.min_m, box.max_m, [&](std::uint32_t j) { extra_.push_back({floeHandle(j), rh}); });
+      queryGrid(g, box.min_m, box.max_m, [&](std::uint32_t j) { extra_.push_back({floeHandle(j), rh}); });
       for (std::uint32_t i : big_)
         if (overlaps(box.min_m, box.max_m, load3(lo, i), load3(hi, i))) extra_.push_back({floeHandle(i), rh});
     }
@@ -389,13 +502,13 @@ void BroadPhase::findPairs(const World& world, std::vector<BodyPair>& pairs) {
 double BroadPhase::bytesPerFloe() const {
   if (n_floes_ == 0) return 0;
   double bytes =
-      static_cast<double>(is_big_.capacity() * sizeof(std::uint8_t) + floe_cell_.capacity() * sizeof(std::uint64_t) +
-                          entries_.capacity() * sizeof(CellEntry) + cell_begin_.capacity() * sizeof(std::uint32_t) +
-                          cell_keys_.capacity() * sizeof(std::uint64_t) +
-                          cell_key_begin_.capacity() * sizeof(std::int64_t) +
-                          chunk_offsets_.capacity() * sizeof(std::int64_t) +
+      static_cast<double>(is_big_.extent(0) * sizeof(std::uint8_t) + floe_cell_.extent(0) * sizeof(std::uint64_t) +
+                          entries_.extent(0) * sizeof(CellEntry) + cell_begin_.extent(0) * sizeof(std::uint32_t) +
+                          cell_keys_.extent(0) * sizeof(std::uint64_t) +
+                          cell_key_begin_.extent(0) * sizeof(std::int64_t) +
+                          chunk_counts_.extent(0) * sizeof(std::int64_t) +
+                          chunk_slots_.extent(0) * chunk_slots_.extent(1) * sizeof(BodyPair) +
                           (main_.capacity() + extra_.capacity()) * sizeof(BodyPair));
-  for (const std::vector<BodyPair>& c : chunk_pairs_) bytes += static_cast<double>(c.capacity() * sizeof(BodyPair));
   return bytes / static_cast<double>(n_floes_);
 }
 

@@ -17,6 +17,7 @@
 // The AABBs are read, not computed: call FloeBuffers::updateAabbs() after integration. Rigid AABBs are
 // computed here per collision piece (a vessel's overall box would catch many floes no piece touches).
 #include "kernels/types/scenario.hpp"
+#include "kernels/buffer.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
@@ -56,6 +57,9 @@ class BroadPhase {
     // Cell edge = largest small-floe extent / this. Finer cells scan fewer non-overlapping floes per query
     // (rows are contiguous runs, so the row count, not the cell count, is the overhead); perf/RESULTS.md.
     int cells_per_extent = 2;
+    // Pairs per chunk slot before the first call has measured any (-1: 4 per floe of a chunk; slack is added
+    // either way). Tests set it small to exercise the overflow re-run; results never depend on it.
+    std::int64_t first_slot_pairs = -1;
   };
 
   BroadPhase() = default;
@@ -69,10 +73,12 @@ class BroadPhase {
   double cellSize_m() const { return cell_m_; }                 // grid cell edge of the last call [m]
   std::int64_t bigFloeCount() const { return static_cast<std::int64_t>(big_.size()); }  // last call
   bool usedDenseCells() const { return dense_; }                // last call's cell table kind
+  // Calls so far in which a chunk's pairs overflowed its slot and the chunk ran again (tests).
+  std::int64_t overflowReruns() const { return overflow_reruns_; }
   // Bytes held by the broad phase's buffers per floe of the last call (for the performance figures).
   double bytesPerFloe() const;
 
- private:
+ public:
   // A small floe in the cell table, with its xy AABB rounded outwards to float: the query scans these
   // contiguously and reads the exact double box only for the few that pass.
   struct CellEntry {
@@ -80,17 +86,27 @@ class BroadPhase {
     std::uint32_t floe;
     float min_x, min_y, max_x, max_y;
   };
+  // The cell table and the grid as a kernel body reads them: Views and numbers, held by value (the grid
+  // queries in broad_phase.cpp are free ICETANK_KERNEL functions of it).
+  struct Grid {
+    Buffer<CellEntry> entries;          // [0, n_entries): small floes sorted by (cell, floe)
+    Buffer<std::uint32_t> cell_begin;   // dense table: ncells + 1 offsets into entries
+    Buffer<std::uint64_t> cell_keys;    // sorted table: [0, n_keys) unique cells ...
+    Buffer<std::int64_t> cell_key_begin;   // ... and their offsets (+1 sentinel)
+    Vec3Buffer lo, hi;                  // the floes' AABBs [m]
+    std::int64_t n_entries = 0, n_keys = 0, nx = 1, ny = 1;
+    double origin_x = 0, origin_y = 0, cell_m = 1, max_small_m = 1;   // [m]
+    bool dense = true;
+  };
+
+ private:
   template <class BoxView>
   static CellEntry makeEntry(std::uint64_t cell, std::int64_t i, const BoxView& lo, const BoxView& hi);
   void chooseGrid(const World& world);
   void buildCells(const World& world);
+  Grid grid(const World& world) const;
   void floeFloePairs(const World& world, std::vector<BodyPair>& out);
   void largeBodyPairs(const World& world);
-  // Calls emit(j) for every small floe j whose AABB overlaps [lo, hi]; cells visited in a fixed order.
-  template <class Emit>
-  void queryGrid(const World& world, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Emit& emit) const;
-  // Entries of the cells (x0..x1, iy): one contiguous range [begin, end) of entries_.
-  void rowRange(std::int64_t iy, std::int64_t x0, std::int64_t x1, std::int64_t& begin, std::int64_t& end) const;
 
   Options options_;
   double cell_m_ = 1.0;
@@ -99,15 +115,22 @@ class BroadPhase {
   std::int64_t nx_ = 1, ny_ = 1;
   bool dense_ = true;
   std::int64_t n_floes_ = 0;
-  std::vector<std::uint8_t> is_big_;          // per floe
-  std::vector<std::uint32_t> big_;            // indices of big floes, ascending
-  std::vector<std::uint64_t> floe_cell_;      // per floe: cell key of its AABB centre
-  std::vector<CellEntry> entries_;            // small floes sorted by (cell, floe)
-  std::vector<std::uint32_t> cell_begin_;     // dense table: ncells + 1 offsets into entries_
-  std::vector<std::uint64_t> cell_keys_;      // sorted table: unique cells ...
-  std::vector<std::int64_t> cell_key_begin_;  // ... and their offsets (+1 sentinel)
-  std::vector<std::vector<BodyPair>> chunk_pairs_;   // per chunk of floes: its floe-floe pairs, sorted
-  std::vector<std::int64_t> chunk_offsets_;   // exclusive scan of the chunk sizes
+  // Views, grown geometrically and rebuilt every call (the Grid above holds them).
+  Buffer<std::uint8_t> is_big_;               // per floe
+  std::vector<std::uint32_t> big_;            // indices of big floes, ascending (host: few)
+  Buffer<std::uint64_t> floe_cell_;           // per floe: cell key of its AABB centre
+  Buffer<CellEntry> entries_;                 // [0, n_entries_): small floes sorted by (cell, floe)
+  Buffer<std::uint32_t> cell_begin_;          // dense table: ncells + 1 offsets into entries_
+  Buffer<std::uint64_t> cell_keys_;           // sorted table: [0, n_keys_) unique cells ...
+  Buffer<std::int64_t> cell_key_begin_;       // ... and their offsets (+1 sentinel)
+  std::int64_t n_entries_ = 0, n_keys_ = 0;
+  // Per chunk of floes, a fixed-size slot for its floe-floe pairs (row c), sorted; sized between launches.
+  using PairSlots = Kokkos::View<BodyPair**, Kokkos::LayoutRight>;
+  PairSlots chunk_slots_;
+  Buffer<std::int64_t> chunk_counts_;         // per chunk: its pair count, then (scanned) its offset; +1 total
+  std::int64_t max_chunk_pairs_ = 0;          // largest chunk count of the last call (sizes the next slots)
+  std::vector<std::int64_t> overflowed_;             // chunks whose pairs did not fit their slot (host, between launches)
+  std::int64_t overflow_reruns_ = 0;          // calls that re-ran overflowed chunks
   std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted
   std::vector<BodyPair> extra_;               // pairs involving big floes or rigid bodies
 };

@@ -1,6 +1,7 @@
 // Broad phase: the pair list equals a brute-force all-pairs AABB oracle on random fields (several sizes,
 // floes of very different sizes, tilted floes, walls, a vessel, level ice, a dynamic body), is sorted and
-// unique, and is the same at 1 and 2 threads and between calls that reuse the buffers.
+// unique, and is the same at 1 and 2 threads and between calls that reuse the buffers, also when the
+// chunks' fixed-size pair slots overflow and the chunks run again.
 #include <catch2/catch.hpp>
 
 #include "collision/broad_phase.hpp"
@@ -237,4 +238,41 @@ TEST_CASE("broad-phase pairs are identical at 1 and 2 threads and across buffer 
   w.floes.updateAabbs();
   bp.findPairs(w, again);
   CHECK(again == bruteForce(w));
+}
+
+TEST_CASE("chunks whose pairs overflow their slots run again and give the same pairs", "[collision][broad_phase]") {
+  Runtime* rt = Runtime::instance();
+  REQUIRE(rt != nullptr);
+  const int threads = rt->threads();
+  // 64-pair slots (no first guess): every chunk of the dense field overflows on the first call.
+  BroadPhase::Options o;
+  o.first_slot_pairs = 0;
+  BroadPhase small(o), plain;
+  const World dense = randomWorld(31, 4000, 150, true);
+  const World sparse = randomWorld(32, 3000, 2000, false);
+  const auto oracle = bruteForce(dense);
+  REQUIRE(oracle.size() > 4 * 4000);   // many more than 64 pairs per chunk
+  std::vector<BodyPair> a, b;
+  for (int t : {1, 2}) {
+    rt->setThreads(t);
+    BroadPhase fresh(o);
+    fresh.findPairs(dense, a);
+    INFO("threads = " << t);
+    CHECK(fresh.overflowReruns() == 1);
+    CHECK(a == oracle);
+  }
+  rt->setThreads(2);
+  // Sparse first (the slots shrink to its few pairs), then dense: the reused slots overflow and grow.
+  small.findPairs(sparse, a);
+  CHECK(a == bruteForce(sparse));
+  const std::int64_t before = small.overflowReruns();
+  small.findPairs(dense, a);
+  CHECK(small.overflowReruns() == before + 1);
+  CHECK(a == oracle);
+  small.findPairs(dense, a);   // grown: no further re-run
+  CHECK(small.overflowReruns() == before + 1);
+  CHECK(a == oracle);
+  plain.findPairs(dense, b);
+  rt->setThreads(threads);
+  CHECK(b == oracle);
 }
