@@ -9,27 +9,36 @@ namespace icetank {
 
 std::uint64_t stableBodyKey(const World& world, BodyHandle h) { return collision_detail::stableKey(world, h); }
 
-namespace {
-template <class E>
-bool keyLess(const E& x, std::uint64_t a, std::uint64_t b, std::uint32_t f) {
-  if (x.key_a != a) return x.key_a < a;
-  if (x.key_b != b) return x.key_b < b;
-  return x.feature < f;
+void ContactCache::reserve(std::int64_t n) {
+  if (static_cast<std::int64_t>(entries_.extent(0)) >= n) return;
+  entries_ = Buffer<Entry>();   // free first: the old entries are not kept
+  entries_ = Buffer<Entry>(Kokkos::view_alloc("icetank::contact_cache::entries", Kokkos::WithoutInitializing),
+                           static_cast<std::size_t>(n + n / 2 + 16));   // geometric: settles after a few steps
 }
-}  // namespace
+
+void ContactCache::loadState(StateReader& in) {
+  in.section("contact_cache");
+  const std::vector<Entry> v = in.getVector<Entry>();
+  reserve(static_cast<std::int64_t>(v.size()));
+  size_ = static_cast<std::int64_t>(v.size());
+  std::copy(v.begin(), v.end(), entries_.data());
+}
 
 void ContactCache::store(const World& world, const ContactBuffers& contacts) {
   const Index n = contacts.size();
-  entries_.resize(static_cast<std::size_t>(n));
-  Entry* const e = entries_.data();
+  reserve(n);
+  const auto e = entries_;
+  const auto id = world.floes.id;
   const auto ba = contacts.body_a;
   const auto bb = contacts.body_b;
   const auto feat = contacts.feature_id;
   const auto jn = contacts.impulse_normal_Ns;
   const auto j1 = contacts.impulse_tangent1_Ns;
   const auto j2 = contacts.impulse_tangent2_Ns;
-  parallelFor("icetank::contact_cache::gather", n, [&](Index i) {
-    e[i] = {stableBodyKey(world, ba(i)), stableBodyKey(world, bb(i)), feat(i), i, {jn(i), j1(i), j2(i)}};
+  // Views by value: the body reads the floe ids, not the World.
+  parallelFor("icetank::contact_cache::gather", n, [=](Index i) {
+    e(i) = {collision_detail::stableKey(id, ba(i)), collision_detail::stableKey(id, bb(i)), feat(i), i,
+            {jn(i), j1(i), j2(i)}};
   });
   // The row breaks ties, so the order is total and the parallel sort is deterministic.
   const auto less = [](const Entry& x, const Entry& y) {
@@ -38,20 +47,12 @@ void ContactCache::store(const World& world, const ContactBuffers& contacts) {
     if (x.feature != y.feature) return x.feature < y.feature;
     return x.row < y.row;
   };
-  parallelSort("icetank::contact_cache::sort", entries_.begin(), entries_.end(), less);
-  entries_.erase(std::unique(entries_.begin(), entries_.end(),
-                             [](const Entry& x, const Entry& y) {
-                               return x.key_a == y.key_a && x.key_b == y.key_b && x.feature == y.feature;
-                             }),
-                 entries_.end());
-}
-
-bool ContactCache::find(std::uint64_t key_a, std::uint64_t key_b, std::uint32_t feature_id, Impulses& out) const {
-  const auto it = std::lower_bound(entries_.begin(), entries_.end(), 0,
-                                   [&](const Entry& x, int) { return keyLess(x, key_a, key_b, feature_id); });
-  if (it == entries_.end() || it->key_a != key_a || it->key_b != key_b || it->feature != feature_id) return false;
-  out = it->impulses;
-  return true;
+  Entry* const first = e.data();
+  parallelSort("icetank::contact_cache::sort", first, first + n, less);
+  Entry* const last = std::unique(first, first + n, [](const Entry& x, const Entry& y) {
+    return x.key_a == y.key_a && x.key_b == y.key_b && x.feature == y.feature;
+  });
+  size_ = static_cast<std::int64_t>(last - first);
 }
 
 }  // namespace icetank

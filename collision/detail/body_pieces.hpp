@@ -13,10 +13,13 @@ namespace icetank::collision_detail {
 
 inline constexpr std::uint64_t kRigidKeyBit = 1ull << 63;
 
-// Stable key of a body across steps and compactions (floe ids grow with index, so keys keep pair order).
-inline std::uint64_t stableKey(const World& world, BodyHandle h) {
-  return isRigid(h) ? (kRigidKeyBit | handleIndex(h)) : static_cast<std::uint64_t>(world.floes.id(handleIndex(h)));
+// Stable key of a body across steps and compactions (floe ids grow with index, so keys keep pair order),
+// from the floe id View alone (what a kernel body holds by value).
+template <class IdView>
+ICETANK_KERNEL inline std::uint64_t stableKey(const IdView& floe_id, BodyHandle h) {
+  return isRigid(h) ? (kRigidKeyBit | handleIndex(h)) : static_cast<std::uint64_t>(floe_id(handleIndex(h)));
 }
+inline std::uint64_t stableKey(const World& world, BodyHandle h) { return stableKey(world.floes.id, h); }
 
 // Pose and piece source of one body, resolved once per pair.
 struct BodyPieces {
