@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace icetank {
 
@@ -15,6 +16,11 @@ using namespace collision_detail;
 namespace {
 // Pairs per block: small enough to balance a field where a few vessel pairs cost far more than the rest.
 constexpr Index kPairsPerBlock = 32;
+// Staging slots (kernels/buffer.hpp, nextSlotCapacity): the last call's largest block * 1.25 plus kSlotSlack;
+// the first call guesses (a jostled field makes about 2 contacts and 1 separating axis per pair).
+constexpr std::int64_t kSlotSlack = 32;
+constexpr std::int64_t kFirstContactsPerBlock = 3 * kPairsPerBlock;
+constexpr std::int64_t kFirstAxesPerBlock = 2 * kPairsPerBlock;
 
 bool axisLess(std::uint64_t xa, std::uint64_t xb, std::uint32_t xp, std::uint64_t ya, std::uint64_t yb,
               std::uint32_t yp) {
@@ -69,7 +75,7 @@ ContactPair contactPairKind(const World& world, BodyHandle a, BodyHandle b) {
   return ContactPair::IceStructure;
 }
 
-void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
+ICETANK_KERNEL void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
   // Box2D/Bullet's plane-space choice: when |n.x| >= 1/sqrt(3), t1 lies in the xy plane, else in the yz plane;
   // never degenerate, and a function of n alone (so the same bits at any thread count).
   if (std::abs(n.x()) >= 0.57735026918962573) t1 = Eigen::Vector3d(n.y(), -n.x(), 0.0);
@@ -96,7 +102,7 @@ const NarrowPhase::AxisEntry* NarrowPhase::findAxis(std::uint64_t ka, std::uint6
   return &*it;
 }
 
-void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& block,
+void NarrowPhase::processPair(const World& world, const BodyPair& pair, BlockOut& block,
                               std::size_t& axis_cursor) const {
   const BodyPieces A = bodyPieces(world, pair.a);
   const BodyPieces B = bodyPieces(world, pair.b);
@@ -130,10 +136,13 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
       block.stats.axes_tested += sat.axes_tested;
       if (sat.separated) {
         if (hint && sat.axes_tested == 1) ++block.stats.cache_early_outs;
-        if (options_.use_axis_cache)
-          block.axes.push_back({ka, kb, pieces,
-                                {static_cast<float>(sat.axis.x()), static_cast<float>(sat.axis.y()),
-                                 static_cast<float>(sat.axis.z())}});
+        if (options_.use_axis_cache) {
+          if (block.n_axes < block.axis_capacity)
+            block.axes[block.n_axes] = {ka, kb, pieces,
+                                        {static_cast<float>(sat.axis.x()), static_cast<float>(sat.axis.y()),
+                                         static_cast<float>(sat.axis.z())}};
+          ++block.n_axes;   // past the capacity: counted only, the block runs again
+        }
         continue;
       }
       Manifold m;
@@ -141,8 +150,12 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
       if (m.count == 0) continue;
       ++block.stats.manifolds;
       for (int k = 0; k < m.count; ++k) {
+        if (block.n_contacts >= block.contact_capacity) {   // counted only, the block runs again
+          ++block.n_contacts;
+          continue;
+        }
         const ManifoldPoint& p = m.points[k];
-        Staged s;
+        Staged& s = block.contacts[block.n_contacts++];
         s.a = pair.a;
         s.b = pair.b;
         s.key_a = ka;
@@ -156,7 +169,6 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, Block& b
         s.feature = p.feature_id;
         s.kind = kind;
         s.manifold_start = k == 0 ? 1 : 0;
-        block.contacts.push_back(s);
       }
     }
   }
@@ -166,20 +178,55 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
                                   const ContactCache* warm) {
   const Index n_pairs = static_cast<Index>(pairs.size());
   const Index n_blocks = (n_pairs + kPairsPerBlock - 1) / kPairsPerBlock;
-  if (static_cast<Index>(blocks_.size()) < n_blocks) blocks_.resize(static_cast<std::size_t>(n_blocks));
-  Block* const blocks = blocks_.data();
   const BodyPair* const pp = pairs.data();
 
-  // 1. Count: each fixed block of pairs stages its contacts and separating axes (host-side staging; a
-  //    device build would run the SAT twice instead, once to count and once to fill).
-  parallelForBlocks("icetank::narrow_phase::sat", n_pairs, kPairsPerBlock, [&](Index begin, Index end) {
-    // A local block (storage swapped in and out): neighbouring blocks' vector headers share cache lines,
-    // and appending through them from two threads would bounce those lines between the cores.
-    Block blk;
-    std::swap(blk, blocks[begin / kPairsPerBlock]);
-    blk.contacts.clear();
-    blk.axes.clear();
-    blk.stats = Stats{};
+  // 1. Count and stage in one pass: each fixed block of pairs writes its contacts and separating axes into
+  //    its own fixed-size slots (kernels/buffer.hpp, nextSlotCapacity), counting past their ends without
+  //    writing; a block that overflowed runs again after the slots grow. Not the SAT twice (once to count,
+  //    once to fill): the SAT is the stage's cost. Slots are sized from the last call's largest block, so a
+  //    settled field neither overflows nor reallocates.
+  {
+    const auto have_blocks = static_cast<Index>(staged_.extent(0));
+    const std::int64_t first = options_.first_slot_rows;
+    const std::int64_t contact_slot = nextSlotCapacity(static_cast<std::int64_t>(staged_.extent(1)), max_block_contacts_,
+                                                       first >= 0 ? first : kFirstContactsPerBlock, kSlotSlack);
+    const std::int64_t axis_slot = nextSlotCapacity(static_cast<std::int64_t>(axis_slots_.extent(1)), max_block_axes_,
+                                                    first >= 0 ? first : kFirstAxesPerBlock, kSlotSlack);
+    // Rows for more blocks than asked when they must grow (the pair count wanders by a block or so per step).
+    const auto rows = static_cast<std::size_t>(have_blocks < n_blocks ? n_blocks + n_blocks / 4 + 4 : have_blocks);
+    if (have_blocks < n_blocks || contact_slot != static_cast<std::int64_t>(staged_.extent(1))) {
+      staged_ = StagedSlots();   // free first: the old and the new slots need not be held at once
+      staged_ = StagedSlots(Kokkos::view_alloc("icetank::narrow_phase::staged", Kokkos::WithoutInitializing), rows,
+                            static_cast<std::size_t>(contact_slot));
+    }
+    if (static_cast<Index>(axis_slots_.extent(0)) < n_blocks || axis_slot != static_cast<std::int64_t>(axis_slots_.extent(1))) {
+      axis_slots_ = AxisSlots();
+      axis_slots_ = AxisSlots(Kokkos::view_alloc("icetank::narrow_phase::axis_slots", Kokkos::WithoutInitializing),
+                              rows, static_cast<std::size_t>(axis_slot));
+    }
+    if (static_cast<Index>(block_contacts_.extent(0)) < n_blocks + 1) {
+      const auto nb = static_cast<std::size_t>(n_blocks + n_blocks / 2 + 16);   // geometric
+      const auto make = [nb](const char* label) {
+        return Buffer<std::int64_t>(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), nb);
+      };
+      block_contacts_ = make("icetank::narrow_phase::block_contacts");
+      block_axis_count_ = make("icetank::narrow_phase::block_axis_count");
+      block_rows_ = make("icetank::narrow_phase::block_rows");
+      block_manifolds_ = make("icetank::narrow_phase::block_manifolds");
+      block_axes_ = make("icetank::narrow_phase::block_axes");
+      block_warm_ = make("icetank::narrow_phase::block_warm");
+      block_stats_ = Buffer<Stats>(Kokkos::view_alloc("icetank::narrow_phase::block_stats", Kokkos::WithoutInitializing), nb);
+    }
+  }
+  const auto n_contacts_of = block_contacts_;
+  const auto n_axes_of = block_axis_count_;
+  const auto stats_of = block_stats_;
+  const auto runBlock = [&, pp, n_pairs, n_contacts_of, n_axes_of, stats_of](const StagedSlots& staged,
+                                                                             const AxisSlots& axes, Index k) {
+    const Index begin = k * kPairsPerBlock;
+    const Index end = begin + kPairsPerBlock < n_pairs ? begin + kPairsPerBlock : n_pairs;
+    BlockOut blk{&staged(k, 0), static_cast<std::int64_t>(staged.extent(1)), 0,
+                 &axes(k, 0),   static_cast<std::int64_t>(axes.extent(1)),   0, Stats{}};
     std::size_t cursor = 0;
     if (options_.use_axis_cache && begin < end) {   // the block's first key: one search, then walk forwards
       const std::uint64_t ka = stableKey(world, pp[begin].a), kb = stableKey(world, pp[begin].b);
@@ -189,27 +236,64 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
           axis_cache_.begin());
     }
     for (Index i = begin; i < end; ++i) processPair(world, pp[i], blk, cursor);
-    std::swap(blk, blocks[begin / kPairsPerBlock]);
-  });
+    n_contacts_of(k) = blk.n_contacts;
+    n_axes_of(k) = blk.n_axes;
+    stats_of(k) = blk.stats;
+  };
+  {
+    // The launches' View copies skip the reference counts (here and below): the Views they copy outlive the
+    // launch, nothing is allocated inside the scope, and counting them cost 1.5 % of the perf gate's stage.
+    const detail::ViewTrackingOff no_tracking;
+    const StagedSlots staged = staged_;
+    const AxisSlots axes = axis_slots_;
+    parallelForBlocks("icetank::narrow_phase::sat", n_pairs, kPairsPerBlock, [&, staged, axes](Index begin, Index) {
+      runBlock(staged, axes, begin / kPairsPerBlock);
+    });
+  }
+  // Overflow (rare: more contacts or axes than the margin allowed): grow the slots, keeping the blocks that
+  // fitted (Kokkos::resize copies the common extents), and re-run only the blocks that did not.
+  std::int64_t max_contacts = 0, max_axes = 0;
+  overflowed_.clear();
+  for (Index k = 0; k < n_blocks; ++k) {
+    max_contacts = std::max(max_contacts, n_contacts_of(k));
+    max_axes = std::max(max_axes, n_axes_of(k));
+    if (n_contacts_of(k) > static_cast<std::int64_t>(staged_.extent(1)) ||
+        n_axes_of(k) > static_cast<std::int64_t>(axis_slots_.extent(1)))
+      overflowed_.push_back(k);
+  }
+  max_block_contacts_ = max_contacts;
+  max_block_axes_ = max_axes;
+  if (!overflowed_.empty()) {
+    ++overflow_reruns_;
+    if (max_contacts > static_cast<std::int64_t>(staged_.extent(1)))
+      Kokkos::resize(staged_, staged_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_contacts, kSlotSlack)));
+    if (max_axes > static_cast<std::int64_t>(axis_slots_.extent(1)))
+      Kokkos::resize(axis_slots_, axis_slots_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_axes, kSlotSlack)));
+    const StagedSlots staged = staged_;
+    const AxisSlots axes = axis_slots_;
+    const std::int64_t* const rerun = overflowed_.data();
+    parallelForCoarse("icetank::narrow_phase::sat_rerun", static_cast<Index>(overflowed_.size()),
+                      [&, staged, axes, rerun](Index j) { runBlock(staged, axes, rerun[j]); });
+  }
 
   // 2. Scan the block counts (rows, manifolds) and sum the counters in block order.
-  block_rows_.resize(static_cast<std::size_t>(n_blocks) + 1);
-  block_manifolds_.resize(static_cast<std::size_t>(n_blocks) + 1);
+  const auto row0 = block_rows_;
+  const auto man0 = block_manifolds_;
   stats_ = Stats{};
   std::int64_t rows = 0, manifolds = 0, axes = 0;
   for (Index k = 0; k < n_blocks; ++k) {
-    const Block& blk = blocks[k];
-    block_rows_[static_cast<std::size_t>(k)] = rows;
-    block_manifolds_[static_cast<std::size_t>(k)] = manifolds;
-    rows += static_cast<std::int64_t>(blk.contacts.size());
-    manifolds += blk.stats.manifolds;
-    axes += static_cast<std::int64_t>(blk.axes.size());
-    stats_.piece_pairs += blk.stats.piece_pairs;
-    stats_.cache_early_outs += blk.stats.cache_early_outs;
-    stats_.axes_tested += blk.stats.axes_tested;
+    const Stats& bs = stats_of(k);
+    row0(k) = rows;
+    man0(k) = manifolds;
+    rows += n_contacts_of(k);
+    manifolds += bs.manifolds;
+    axes += n_axes_of(k);
+    stats_.piece_pairs += bs.piece_pairs;
+    stats_.cache_early_outs += bs.cache_early_outs;
+    stats_.axes_tested += bs.axes_tested;
   }
-  block_rows_[static_cast<std::size_t>(n_blocks)] = rows;
-  block_manifolds_[static_cast<std::size_t>(n_blocks)] = manifolds;
+  row0(n_blocks) = rows;
+  man0(n_blocks) = manifolds;
   stats_.contacts = rows;
   stats_.manifolds = manifolds;
 
@@ -218,65 +302,70 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
   if (static_cast<std::int64_t>(out.manifold_offset.extent(0)) < manifolds + 1)
     Kokkos::resize(out.manifold_offset, static_cast<std::size_t>(manifolds + manifolds / 2 + 64));
   out.manifold_count = manifolds;
-  const auto body_a = out.body_a;
-  const auto body_b = out.body_b;
-  const auto point_a = out.point_a_m;
-  const auto point_b = out.point_b_m;
-  const auto normal = out.normal;
-  const auto tangent1 = out.tangent1;
-  const auto tangent2 = out.tangent2;
-  const auto depth = out.depth_m;
-  const auto limit = out.impulse_limit_Ns;
-  const auto patch = out.patch_id;
-  const auto feature = out.feature_id;
-  const auto pair_kind = out.pair_kind;
-  const auto correction = out.position_correction;
-  const auto jn = out.impulse_normal_Ns;
-  const auto j1 = out.impulse_tangent1_Ns;
-  const auto j2 = out.impulse_tangent2_Ns;
-  const auto manifold_offset = out.manifold_offset;
-  const std::int64_t* const row0 = block_rows_.data();
-  const std::int64_t* const man0 = block_manifolds_.data();
-  block_warm_.assign(static_cast<std::size_t>(n_blocks), 0);
-  std::int64_t* const warm_count = block_warm_.data();
-  parallelFor("icetank::narrow_phase::fill", n_blocks, [&](Index k) {
-    const Block& blk = blocks[k];
-    std::int64_t r = row0[k], m = man0[k], found = 0;
-    for (const Staged& s : blk.contacts) {
-      if (s.manifold_start) manifold_offset(m++) = r;
-      body_a(r) = s.a;
-      body_b(r) = s.b;
-      const Eigen::Vector3d n(s.normal[0], s.normal[1], s.normal[2]);
-      Eigen::Vector3d t1, t2;
-      contactTangents(n, t1, t2);
-      for (int c = 0; c < 3; ++c) {
-        point_a(r, c) = s.point_a[c];
-        point_b(r, c) = s.point_b[c];
-        normal(r, c) = s.normal[c];
+  {
+    // The Views below are copies that skip the reference counts (see the staging pass above).
+    const detail::ViewTrackingOff no_tracking;
+    const auto body_a = out.body_a;
+    const auto body_b = out.body_b;
+    const auto point_a = out.point_a_m;
+    const auto point_b = out.point_b_m;
+    const auto normal = out.normal;
+    const auto tangent1 = out.tangent1;
+    const auto tangent2 = out.tangent2;
+    const auto depth = out.depth_m;
+    const auto limit = out.impulse_limit_Ns;
+    const auto patch = out.patch_id;
+    const auto feature = out.feature_id;
+    const auto pair_kind = out.pair_kind;
+    const auto correction = out.position_correction;
+    const auto jn = out.impulse_normal_Ns;
+    const auto j1 = out.impulse_tangent1_Ns;
+    const auto j2 = out.impulse_tangent2_Ns;
+    const auto manifold_offset = out.manifold_offset;
+    const auto warm_count = block_warm_;
+    const StagedSlots staged = staged_;
+    // The cache as a View and its length, by value (an empty table without a cache): the body holds only Views.
+    const ContactCache::Table cache = warm ? warm->table() : ContactCache::Table{};
+    parallelFor("icetank::narrow_phase::fill", n_blocks, [=](Index k) {
+      std::int64_t r = row0(k), m = man0(k), found = 0;
+      const std::int64_t n_staged = n_contacts_of(k);
+      for (std::int64_t q = 0; q < n_staged; ++q) {
+        const Staged& s = staged(k, q);
+        if (s.manifold_start) manifold_offset(m++) = r;
+        body_a(r) = s.a;
+        body_b(r) = s.b;
+        const Eigen::Vector3d n(s.normal[0], s.normal[1], s.normal[2]);
+        Eigen::Vector3d t1, t2;
+        contactTangents(n, t1, t2);
+        for (int c = 0; c < 3; ++c) {
+          point_a(r, c) = s.point_a[c];
+          point_b(r, c) = s.point_b[c];
+          normal(r, c) = s.normal[c];
+        }
+        store3(tangent1, r, t1);
+        store3(tangent2, r, t2);
+        depth(r) = s.depth;
+        limit(r) = kUnlimitedImpulse;
+        patch(r) = -1;
+        feature(r) = s.feature;
+        pair_kind(r) = s.kind;
+        correction(r) = 1;
+        ContactCache::Impulses imp;
+        if (cache.find(s.key_a, s.key_b, s.feature, imp)) {
+          ++found;
+        } else {
+          imp = ContactCache::Impulses{};
+        }
+        jn(r) = imp.normal_Ns;
+        j1(r) = imp.tangent1_Ns;
+        j2(r) = imp.tangent2_Ns;
+        ++r;
       }
-      store3(tangent1, r, t1);
-      store3(tangent2, r, t2);
-      depth(r) = s.depth;
-      limit(r) = kUnlimitedImpulse;
-      patch(r) = -1;
-      feature(r) = s.feature;
-      pair_kind(r) = s.kind;
-      correction(r) = 1;
-      ContactCache::Impulses imp;
-      if (warm && warm->find(s.key_a, s.key_b, s.feature, imp)) {
-        ++found;
-      } else {
-        imp = ContactCache::Impulses{};
-      }
-      jn(r) = imp.normal_Ns;
-      j1(r) = imp.tangent1_Ns;
-      j2(r) = imp.tangent2_Ns;
-      ++r;
-    }
-    warm_count[k] = found;
-  });
-  manifold_offset(manifolds) = rows;
-  for (std::int64_t c : block_warm_) stats_.warm_started += c;
+      warm_count(k) = found;
+    });
+    manifold_offset(manifolds) = rows;
+    for (Index k = 0; k < n_blocks; ++k) stats_.warm_started += warm_count(k);
+  }
 
   // 4. The new separating-axis cache: blocks in order. Stable keys grow with the pair order (floe ids grow
   //    with index), so the concatenation is normally sorted already; sort only if it is not.
@@ -284,18 +373,23 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
   if (options_.use_axis_cache) {
     // Concatenate in parallel (block offsets from a serial scan of the block sizes), check the order in
     // parallel, and sort only if some adjacent pair is out of order.
-    block_axes_.resize(static_cast<std::size_t>(n_blocks) + 1);
+    const auto axis0 = block_axes_;
     std::int64_t a_sum = 0;
     for (Index k = 0; k < n_blocks; ++k) {
-      block_axes_[static_cast<std::size_t>(k)] = a_sum;
-      a_sum += static_cast<std::int64_t>(blocks[k].axes.size());
+      axis0(k) = a_sum;
+      a_sum += n_axes_of(k);
     }
-    block_axes_[static_cast<std::size_t>(n_blocks)] = a_sum;
+    axis0(n_blocks) = a_sum;
     axis_next_.resize(static_cast<std::size_t>(axes));
     AxisEntry* const dst = axis_next_.data();
-    const std::int64_t* const axis0 = block_axes_.data();
-    parallelFor("icetank::narrow_phase::axis_gather", n_blocks,
-                [&](Index k) { std::copy(blocks[k].axes.begin(), blocks[k].axes.end(), dst + axis0[k]); });
+    {
+      const detail::ViewTrackingOff no_tracking;
+      const AxisSlots axis_slots = axis_slots_;
+      parallelFor("icetank::narrow_phase::axis_gather", n_blocks, [=](Index k) {
+        const std::int64_t count = n_axes_of(k);
+        for (std::int64_t q = 0; q < count; ++q) dst[axis0(k) + q] = axis_slots(k, q);
+      });
+    }
     const auto less = [](const AxisEntry& x, const AxisEntry& y) {
       return axisLess(x.key_a, x.key_b, x.pieces, y.key_a, y.key_b, y.pieces);
     };
@@ -315,10 +409,10 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
 }
 
 double NarrowPhase::bytesHeld() const {
-  double bytes = static_cast<double>((axis_cache_.capacity() + axis_next_.capacity()) * sizeof(AxisEntry) +
-                                     (block_rows_.capacity() + block_manifolds_.capacity()) * sizeof(std::int64_t));
-  for (const Block& b : blocks_)
-    bytes += static_cast<double>(b.contacts.capacity() * sizeof(Staged) + b.axes.capacity() * sizeof(AxisEntry));
+  double bytes = static_cast<double>((axis_cache_.capacity() + axis_next_.capacity()) * sizeof(AxisEntry));
+  bytes += static_cast<double>(staged_.extent(0) * staged_.extent(1) * sizeof(Staged) +
+                               axis_slots_.extent(0) * axis_slots_.extent(1) * sizeof(AxisEntry) +
+                               block_contacts_.extent(0) * (6 * sizeof(std::int64_t) + sizeof(Stats)));
   return bytes;
 }
 

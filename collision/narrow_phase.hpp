@@ -19,6 +19,8 @@
 #include "collision/broad_phase.hpp"
 #include "collision/contact_cache.hpp"
 #include "collision/contacts.hpp"
+#include "kernels/buffer.hpp"
+#include "kernels/kernel.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
@@ -32,13 +34,17 @@ namespace icetank {
 ContactPair contactPairKind(const World& world, BodyHandle a, BodyHandle b);
 
 // Deterministic orthonormal tangents of a unit normal: t2 = n x t1.
-void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
+ICETANK_KERNEL void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
 
 class NarrowPhase {
  public:
   struct Options {
     bool use_axis_cache = true;        // start the SAT with last step's separating axis
     bool use_prism_fast_path = true;   // face axes only for two upright prisms
+    // Staged contacts (and axes) per block slot before the first call has measured any (-1: the built-in
+    // guess; slack is added either way). Tests set it small to exercise the overflow re-run; results never
+    // depend on it.
+    std::int64_t first_slot_rows = -1;
   };
   // Counters of the last call (for the performance figures and tests).
   struct Stats {
@@ -72,6 +78,8 @@ class NarrowPhase {
   std::int64_t axisCacheSize() const { return static_cast<std::int64_t>(axis_cache_.size()); }
   // Bytes held by the staging and cache buffers per contact of the last call.
   double bytesHeld() const;
+  // Calls so far in which a block's contacts or axes overflowed its slot and the block ran again (tests).
+  std::int64_t overflowReruns() const { return overflow_reruns_; }
 
  private:
   // A separating axis of last step's pair. The axis is only a hint tested first (any direction that
@@ -90,20 +98,36 @@ class NarrowPhase {
     std::uint8_t kind;
     std::uint8_t manifold_start;   // 1 on the first row of a manifold
   };
-  struct Block {
-    std::vector<Staged> contacts;
-    std::vector<AxisEntry> axes;
+  // Where one block of pairs stages its output: its rows of the slot Views and how far it got. The counts
+  // may pass the capacities: then nothing more was written, and the block runs again after the slots grow
+  // (kernels/buffer.hpp, nextSlotCapacity).
+  struct BlockOut {
+    Staged* contacts;
+    std::int64_t contact_capacity, n_contacts;
+    AxisEntry* axes;
+    std::int64_t axis_capacity, n_axes;
     Stats stats;
   };
   // `axis_cursor`: position in axis_cache_ at or before this pair's entry. Pairs arrive in key order, so each
   // block of pairs walks the cache forwards (a galloping search from the cursor) instead of searching it all.
-  void processPair(const World& world, const BodyPair& pair, Block& block, std::size_t& axis_cursor) const;
+  void processPair(const World& world, const BodyPair& pair, BlockOut& block, std::size_t& axis_cursor) const;
   const AxisEntry* findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces, std::size_t& cursor) const;
 
   Options options_;
   Stats stats_;
-  std::vector<Block> blocks_;
-  std::vector<std::int64_t> block_rows_, block_manifolds_, block_warm_, block_axes_;
+  // Per fixed block of pairs (row k): fixed-size slots for its staged contacts and separating axes, sized
+  // between launches from the previous call's largest block, and the block's counts and counters.
+  using StagedSlots = Kokkos::View<Staged**, Kokkos::LayoutRight>;
+  using AxisSlots = Kokkos::View<AxisEntry**, Kokkos::LayoutRight>;
+  StagedSlots staged_;
+  AxisSlots axis_slots_;
+  Buffer<std::int64_t> block_contacts_, block_axis_count_;   // per block: rows and axes it counted
+  Buffer<Stats> block_stats_;
+  // Per block (+1 total): first row, first manifold, first axis (scans), and warm-started rows.
+  Buffer<std::int64_t> block_rows_, block_manifolds_, block_axes_, block_warm_;
+  std::int64_t max_block_contacts_ = 0, max_block_axes_ = 0;   // largest block of the last call
+  std::vector<std::int64_t> overflowed_;   // blocks that ran out of slot (host, between launches)
+  std::int64_t overflow_reruns_ = 0;       // calls that re-ran overflowed blocks
   std::vector<AxisEntry> axis_cache_;
   std::vector<AxisEntry> axis_next_;
 };

@@ -228,3 +228,31 @@ TEST_CASE("the separating-axis cache skips work without changing the contacts", 
   requireSameContacts(second, reference);
   requireSameContacts(first, reference);
 }
+
+TEST_CASE("blocks whose contacts overflow their staging slots run again with the same contacts", "[collision][narrow_phase]") {
+  Runtime* rt = Runtime::instance();
+  const int threads = rt->threads();
+  const World w = contactScene(9, 2000);
+  BroadPhase bp;
+  std::vector<BodyPair> pairs;
+  bp.findPairs(w, pairs);
+  NarrowPhase::Options o;
+  o.first_slot_rows = 0;   // slots of only the slack on the first call: most blocks overflow
+  NarrowPhase reference, small(o);
+  ContactBuffers r1, r2, s1, s2;
+  rt->setThreads(1);
+  reference.computeContacts(w, pairs, r1);
+  reference.computeContacts(w, pairs, r2);   // with the separating-axis cache of the first call
+  rt->setThreads(2);
+  small.computeContacts(w, pairs, s1);
+  CHECK(small.overflowReruns() == 1);
+  small.computeContacts(w, pairs, s2);
+  CHECK(small.overflowReruns() == 1);   // grown: no further re-run
+  rt->setThreads(threads);
+  REQUIRE(reference.overflowReruns() == 0);
+  requireSameContacts(r1, s1);
+  requireSameContacts(r2, s2);
+  CHECK(small.axisCacheSize() == reference.axisCacheSize());
+  CHECK(small.stats().axes_tested == reference.stats().axes_tested);
+  CHECK(small.stats().contacts == reference.stats().contacts);
+}
