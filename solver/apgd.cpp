@@ -26,6 +26,7 @@
 // Note: the cone complementarity form is the convex relaxation of Coulomb friction: a sliding contact
 // separates at v_n = mu |v_t| instead of keeping v_n = 0 (Tasora & Anitescu 2011, Sec. 2). PGS solves the
 // Coulomb problem itself; docs/solver.md compares the loads of both.
+#include "kernels/kernel.hpp"
 #include "solver/apgd_workspace.hpp"
 #include "solver/contact_solver.hpp"
 #include "solver/detail/convergence_monitor.hpp"
@@ -42,7 +43,7 @@ namespace {
 
 // Projection of (pn, p1, p2) onto {0 <= pn <= limit, |pt| <= mu pn} (exact: the cone projection, then the
 // cap; a point whose cone projection lies above the cap has its nearest feasible point on the cap or its rim).
-inline void projectCone(double mu, double limit, double& pn, double& p1, double& p2) {
+ICETANK_KERNEL inline void projectCone(double mu, double limit, double& pn, double& p1, double& p2) {
   const double t = std::sqrt(p1 * p1 + p2 * p2);
   if (t > mu * pn) {
     if (mu * t <= -pn) {   // inside the polar cone: the apex
@@ -67,7 +68,7 @@ inline void projectCone(double mu, double limit, double& pn, double& p1, double&
 
 struct Sums {   // ordered-reduction payload
   double a = 0, b = 0, c = 0;
-  Sums operator+(const Sums& o) const { return {a + o.a, b + o.b, c + o.c}; }
+  ICETANK_KERNEL Sums operator+(const Sums& o) const { return {a + o.a, b + o.b, c + o.c}; }
 };
 
 }  // namespace

@@ -31,7 +31,7 @@ std::uint64_t bodyKey(const World& world, BodyHandle h) {
   return isRigid(h) ? (std::uint64_t(1) << 63) | handleIndex(h) : world.floes.id(static_cast<std::int64_t>(h));
 }
 
-double maxOf(double a, double b) { return a > b ? a : b; }
+ICETANK_KERNEL double maxOf(double a, double b) { return a > b ? a : b; }
 
 }  // namespace
 
@@ -89,6 +89,7 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   for (std::int64_t i = 0; i < bodies_.size(); ++i)
     in.body_counts[static_cast<std::size_t>(i)] = bodies_.dynamic(i) && !(split && i == vessel_index_);
   graph_.colour(in, settings.persistent_colours, colouring_);
+  fillSlotManifolds();
 
   // Solver bodies of each manifold, vessel remapped to its copy.
   std::int64_t next_copy = 0;
@@ -120,6 +121,20 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
     }
     joint_rows_.push_back(prepareJointRows(world, j, bodies_, a, b));
   }
+}
+
+void ContactSolver::fillSlotManifolds() {
+  const auto coloured = static_cast<std::int64_t>(colouring_.order.size());
+  const std::int64_t slots = coloured + static_cast<std::int64_t>(colouring_.sequential.size());
+  if (static_cast<std::int64_t>(slot_manifold_.extent(0)) < slots)
+    slot_manifold_ = Buffer<std::int64_t>(
+        Kokkos::view_alloc("icetank::solver::slot_manifold", Kokkos::WithoutInitializing),
+        static_cast<std::size_t>(slots + slots / 2 + 16));   // geometric: settles after a few steps
+  // Host copy between launches (a device build would deep_copy a host mirror).
+  const auto slot_manifold = slot_manifold_;
+  for (std::int64_t s = 0; s < coloured; ++s) slot_manifold(s) = colouring_.order[static_cast<std::size_t>(s)];
+  for (std::int64_t s = coloured; s < slots; ++s)
+    slot_manifold(s) = colouring_.sequential[static_cast<std::size_t>(s - coloured)];
 }
 
 SolverStats ContactSolver::solveVelocities(World& world, ContactBuffers& contacts,
@@ -203,7 +218,7 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
   const bool has_copies = bodies_.copies > 0;
   const bool controlled = settings.tolerance > 0;
   // The rows in sweep order (pgs_rows.hpp), with the warm-started impulses; copied back at the end.
-  buildPgsRows(colouring_, rows_, contacts, bodies_, pgs_rows_);
+  buildPgsRows(colouring_, slot_manifold_, rows_, contacts, bodies_, pgs_rows_);
   loadPgsImpulses(pgs_rows_, contacts);
   const PgsVelocityKernel iterate(pgs_rows_, bodies_, pyramid);
   const auto change_scale = pgs_rows_.change_scale_Ns;

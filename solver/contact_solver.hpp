@@ -134,9 +134,15 @@ class ContactSolver {
   ApgdWorkspace apgd_;
   Vec3Buffer pseudo_v_{"solver.pseudo_v_mps", 0};
   Vec3Buffer pseudo_w_{"solver.pseudo_w_radps", 0};
+  // Copies the colouring's order and sequential part into slot_manifold_ (grown geometrically).
+  void fillSlotManifolds();
+
   GraphColouring graph_;
   ColouringInput colouring_input_;
   Colouring colouring_;
+  // Manifold of each sweep slot: the colours' `order`, then the `sequential` part, copied from the colouring
+  // into a View so that the sweeps' kernel bodies read it by value (the colouring itself stays host data).
+  Buffer<std::int64_t> slot_manifold_;
   std::int64_t vessel_index_ = -1;      // solver index of the vessel, -1 without one
   std::vector<std::int64_t> vessel_manifolds_;   // manifolds touching the dynamic vessel, ascending
   std::vector<BodyHandle> joint_bodies_;         // both bodies of every joint, for the active set
@@ -147,13 +153,22 @@ class ContactSolver {
 
 // One sweep of `kernel(manifold)` in the schedule of the file comment: each colour in parallel, in colour
 // order, then the sequential part in order.
+// The colour bounds are launch parameters read on the host; the body holds the slot View and the kernel
+// (Views) by value. Those copies, one per colour and sweep, skip the Views' reference counts (as copies inside
+// Kokkos' own parallel regions do): the kernel and the slot View outlive the sweep, and nothing is allocated
+// here. Counting them cost 1.5 % of the perf gate's solve stage (two dozen Views per kernel).
 template <class Kernel>
 void ContactSolver::sweep(const Kernel& kernel) const {
+  const detail::ViewTrackingOff no_tracking;
+  const Buffer<std::int64_t> slot_manifold = slot_manifold_;
   for (int c = 0; c < colouring_.colours; ++c) {
-    const std::int64_t* order = colouring_.order.data() + colouring_.colour_offset[static_cast<std::size_t>(c)];
-    parallelFor("icetank::solver::colour", colouring_.colourSize(c), [&](Index k) { kernel(order[k]); });
+    const std::int64_t begin = colouring_.colour_offset[static_cast<std::size_t>(c)];
+    parallelFor("icetank::solver::colour", colouring_.colourSize(c),
+                [=](Index k) { kernel(slot_manifold(begin + k)); });
   }
-  for (std::int64_t m : colouring_.sequential) kernel(m);
+  const auto coloured = static_cast<std::int64_t>(colouring_.order.size());
+  const std::int64_t slots = coloured + static_cast<std::int64_t>(colouring_.sequential.size());
+  for (std::int64_t s = coloured; s < slots; ++s) kernel(slot_manifold(s));
 }
 
 // Sec. 6.1 contact load channel: f_c = (p_n n + f1 t1 + f2 t2) / dt summed over the vessel's contacts, and

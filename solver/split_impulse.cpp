@@ -13,7 +13,7 @@ using namespace solver_detail;
 namespace {
 
 // q <- exp(w dt / 2) q: the rotation by angle |w| dt about w, applied in the world frame.
-Eigen::Quaterniond rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
+ICETANK_KERNEL Eigen::Quaterniond rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
   const double angle = w.norm() * dt;
   if (!(angle > 0)) return q;
   return (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * q).normalized();

@@ -21,7 +21,7 @@
 namespace icetank {
 
 // Error reduction parameter of one contact: min(beta0, 1 - p_n / p_lim), clamped to [0, beta0].
-inline double splitImpulseBeta(double beta0, double normal_impulse_Ns, double impulse_limit_Ns) {
+ICETANK_KERNEL inline double splitImpulseBeta(double beta0, double normal_impulse_Ns, double impulse_limit_Ns) {
   double beta = beta0;
   if (std::isfinite(impulse_limit_Ns)) {
     const double b = impulse_limit_Ns > 0 ? 1.0 - normal_impulse_Ns / impulse_limit_Ns : 0.0;

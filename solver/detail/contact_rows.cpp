@@ -17,7 +17,7 @@ void growTo(V& v, std::int64_t n) {
 
 // A unit tangent orthogonal to n, from the world axis least aligned with n (continuous except where that
 // choice flips, which only re-expresses the warm-start impulse in another basis of the same plane).
-Eigen::Vector3d tangentFromNormal(const Eigen::Vector3d& n) {
+ICETANK_KERNEL Eigen::Vector3d tangentFromNormal(const Eigen::Vector3d& n) {
   const Eigen::Vector3d e = std::abs(n.x()) < 0.57735 ? Eigen::Vector3d::UnitX()
                             : std::abs(n.y()) < 0.57735 ? Eigen::Vector3d::UnitY()
                                                         : Eigen::Vector3d::UnitZ();

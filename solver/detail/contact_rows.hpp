@@ -9,6 +9,7 @@
 // block K_t: then a sliding fixed point has the friction impulse exactly opposite to the slip (maximal
 // dissipation; with the full K_t^-1 it would be opposite to K_t^-1 v_t, which is anisotropic), and the step
 // is stable. The Pyramid option uses 1/K_11 and 1/K_22 per direction, as Bullet does.
+#include "kernels/kernel.hpp"
 #include "collision/contacts.hpp"
 #include "solver/detail/solver_bodies.hpp"
 
@@ -57,7 +58,7 @@ struct RowSettings {
 // below the stick speed, or when the previous solve left its friction impulse strictly inside the static
 // cone and not on the kinetic one (a sliding contact ends exactly on mu_k p_n, since friction is projected
 // after the normal row of the same iteration).
-inline bool sticks(double speed_at_start_mps, double stick_speed_mps, double ratio_prev, double mu_s, double mu_k) {
+ICETANK_KERNEL inline bool sticks(double speed_at_start_mps, double stick_speed_mps, double ratio_prev, double mu_s, double mu_k) {
   if (speed_at_start_mps < stick_speed_mps) return true;
   if (!(ratio_prev >= 0)) return false;   // no previous impulse
   const double tol = 1e-6;
@@ -68,7 +69,7 @@ void prepareRows(const World& world, const SolverBodies& bodies, ContactBuffers&
 
 // The body velocity change of impulse p applied at lever arm r of body i (skipped for non-dynamic bodies).
 template <class V3, class Sym, class B, class U>
-inline void applyImpulse(const V3& v, const V3& w, const B& inv_m, const Sym& inv_i, const U& dyn,
+ICETANK_KERNEL inline void applyImpulse(const V3& v, const V3& w, const B& inv_m, const Sym& inv_i, const U& dyn,
                          std::int64_t i, const Eigen::Vector3d& r, const Eigen::Vector3d& p) {
   if (!dyn(i)) return;
   add3(v, i, inv_m(i) * p);
@@ -77,7 +78,7 @@ inline void applyImpulse(const V3& v, const V3& w, const B& inv_m, const Sym& in
 
 // Velocity of b relative to a at the contact: (v_b + w_b x r_b) - (v_a + w_a x r_a).
 template <class V3>
-inline Eigen::Vector3d relativeVelocity(const V3& v, const V3& w, std::int64_t a, std::int64_t b,
+ICETANK_KERNEL inline Eigen::Vector3d relativeVelocity(const V3& v, const V3& w, std::int64_t a, std::int64_t b,
                                         const Eigen::Vector3d& ra, const Eigen::Vector3d& rb) {
   return (load3(v, b) + load3(w, b).cross(rb)) - (load3(v, a) + load3(w, a).cross(ra));
 }

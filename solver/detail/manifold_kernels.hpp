@@ -4,6 +4,7 @@
 // The velocity iterations themselves, which run hundreds of times per step, read rows laid out in sweep
 // order (solver/detail/pgs_rows.hpp). Plain functors over views: a colour's manifolds touch disjoint dynamic
 // bodies, so parallelFor over them writes each body from one manifold only.
+#include "kernels/kernel.hpp"
 #include "solver/detail/contact_rows.hpp"
 
 #include <algorithm>
@@ -37,11 +38,11 @@ struct SweepViews {
         pt2(c.impulse_tangent2_Ns), v(vel), w(ang), im(b.inv_mass_perkg), ii(b.inv_inertia_perkgm2),
         dyn(b.dynamic) {}
 
-  void apply(std::int64_t a, std::int64_t b, std::int64_t i, const Eigen::Vector3d& p) const {
+  ICETANK_KERNEL void apply(std::int64_t a, std::int64_t b, std::int64_t i, const Eigen::Vector3d& p) const {
     applyImpulse(v, w, im, ii, dyn, a, load3(ra, i), Eigen::Vector3d(-p));
     applyImpulse(v, w, im, ii, dyn, b, load3(rb, i), p);
   }
-  Eigen::Vector3d vrel(std::int64_t a, std::int64_t b, std::int64_t i) const {
+  ICETANK_KERNEL Eigen::Vector3d vrel(std::int64_t a, std::int64_t b, std::int64_t i) const {
     return relativeVelocity(v, w, a, b, load3(ra, i), load3(rb, i));
   }
 };
@@ -53,7 +54,7 @@ struct WarmStartKernel {
   SweepViews s;
   double factor;
   bool pyramid;
-  void operator()(std::int64_t m) const {
+  ICETANK_KERNEL void operator()(std::int64_t m) const {
     const std::int64_t a = s.ba(m), b = s.bb(m);
     for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
       double p = std::min(std::max(factor * s.pn(i), 0.0), s.limit(i));
@@ -87,10 +88,10 @@ struct WarmStartKernel {
 struct ResidualKernel {
   SweepViews s;
   bool pyramid;
-  static double slideViolation(double v, double q) {   // one tangent of the pyramid
+  ICETANK_KERNEL static double slideViolation(double v, double q) {   // one tangent of the pyramid
     return q > 0 ? std::max(v, 0.0) : std::max(-v, 0.0);
   }
-  double operator()(std::int64_t m) const {
+  ICETANK_KERNEL double operator()(std::int64_t m) const {
     const std::int64_t a = s.ba(m), b = s.bb(m);
     double r = 0;
     for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {
@@ -129,7 +130,7 @@ struct ResidualKernel {
 struct SplitImpulseKernel {
   SweepViews s;               // v, w are the pseudo velocities
   Buffer<double> split_target, pseudo;
-  void operator()(std::int64_t m) const {
+  ICETANK_KERNEL void operator()(std::int64_t m) const {
     const std::int64_t a = s.ba(m), b = s.bb(m);
     double change = 0;
     for (std::int64_t i = s.off(m); i < s.off(m + 1); ++i) {

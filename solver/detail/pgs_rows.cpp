@@ -12,7 +12,7 @@ void growTo(V& v, std::int64_t n) {
     Kokkos::resize(v, static_cast<std::size_t>(n + n / 2 + 16));   // geometric: settles after a few steps
 }
 
-void put3(double* r, int c, const Eigen::Vector3d& x) {
+ICETANK_KERNEL void put3(double* r, int c, const Eigen::Vector3d& x) {
   r[c] = x.x();
   r[c + 1] = x.y();
   r[c + 2] = x.z();
@@ -20,8 +20,8 @@ void put3(double* r, int c, const Eigen::Vector3d& x) {
 
 }  // namespace
 
-void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const ContactBuffers& contacts,
-                  const SolverBodies& bodies, PgsRows& out) {
+void buildPgsRows(const Colouring& colouring, const Buffer<std::int64_t>& slot_manifold, const ContactRows& rows,
+                  const ContactBuffers& contacts, const SolverBodies& bodies, PgsRows& out) {
   const std::int64_t coloured = static_cast<std::int64_t>(colouring.order.size());
   const std::int64_t slots = coloured + static_cast<std::int64_t>(colouring.sequential.size());
   out.slots = slots;
@@ -29,14 +29,13 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   if (out.colour_begin.empty()) out.colour_begin.push_back(0);
   growTo(out.manifold, slots + 1);
   growTo(out.change_scale_Ns, slots);
-  // Count, scan, fill: slot s holds manifold order[s] (then sequential[s - coloured]).
-  const std::int64_t* const order = colouring.order.data();
-  const std::int64_t* const sequential = colouring.sequential.data();
+  // Count, scan, fill: slot s holds manifold slot_manifold(s) (order[s], then sequential[s - coloured]).
+  const Buffer<std::int64_t> slot_m = slot_manifold;   // by value into the kernel below
   const auto off = rows.manifold_offset;
   const auto manifold = out.manifold;
   std::int64_t total = 0;
   for (std::int64_t s = 0; s < slots; ++s) {
-    const std::int64_t m = s < coloured ? order[s] : sequential[s - coloured];
+    const std::int64_t m = slot_m(s);
     manifold(s, 0) = rows.body_a(m);
     manifold(s, 1) = rows.body_b(m);
     manifold(s, 2) = total;
@@ -62,7 +61,7 @@ void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const Con
   const auto dyn = bodies.dynamic;
   parallelFor("icetank::solver::pgs_rows", slots, [=](Index s) {
     using R = PgsRow;
-    const std::int64_t m = s < coloured ? order[s] : sequential[s - coloured];
+    const std::int64_t m = slot_m(s);
     const std::int64_t a = manifold(s, 0), b = manifold(s, 1);
     std::int64_t j = manifold(s, 2);
     for (std::int64_t i = off(m); i < off(m + 1); ++i, ++j) {

@@ -58,10 +58,11 @@ struct PgsRows {
   std::int64_t colours() const { return static_cast<std::int64_t>(colour_begin.size()) - 1; }
 };
 
-// Lays out the manifolds of `colouring` (order, then sequential), copies their rows and computes the angular
-// responses from the bodies' world inverse inertia; O(contacts).
-void buildPgsRows(const Colouring& colouring, const ContactRows& rows, const ContactBuffers& contacts,
-                  const SolverBodies& bodies, PgsRows& out);
+// Lays out the manifolds of `colouring` in its slot order (`slot_manifold`: the manifold of each slot, the
+// colours' order then the sequential part), copies their rows and computes the angular responses from the
+// bodies' world inverse inertia; O(contacts).
+void buildPgsRows(const Colouring& colouring, const Buffer<std::int64_t>& slot_manifold, const ContactRows& rows,
+                  const ContactBuffers& contacts, const SolverBodies& bodies, PgsRows& out);
 // Copies the accumulated impulses between ContactBuffers and the slots (after the warm start, and back).
 void loadPgsImpulses(PgsRows& rows, const ContactBuffers& contacts);
 void storePgsImpulses(const PgsRows& rows, ContactBuffers& contacts);
@@ -83,9 +84,9 @@ struct PgsVelocityKernel {
       : manifold(r.manifold), change_scale(r.change_scale_Ns), row(r.row), impulse(r.impulse_Ns), v(b.v_mps),
         w(b.w_radps), im(b.inv_mass_perkg), dyn(b.dynamic), pyramid(pyramid_friction) {}
 
-  static Eigen::Vector3d at(const double* r, int c) { return {r[c], r[c + 1], r[c + 2]}; }
+  ICETANK_KERNEL static Eigen::Vector3d at(const double* r, int c) { return {r[c], r[c + 1], r[c + 2]}; }
 
-  void operator()(std::int64_t m) const {
+  ICETANK_KERNEL void operator()(std::int64_t m) const {
     using R = PgsRow;
     const std::int64_t a = manifold(m, 0), b = manifold(m, 1);
     // A body that takes no impulses has zero inverse mass and zero responses: its local copy only ever adds

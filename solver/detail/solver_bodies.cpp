@@ -16,7 +16,7 @@ void growTo(V& v, std::int64_t n) {
 
 // R diag(d) R^T, stored (xx, yy, zz, xy, xz, yz).
 template <class S>
-void storeWorldInertia(const S& s, std::int64_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& d) {
+ICETANK_KERNEL void storeWorldInertia(const S& s, std::int64_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& d) {
   const Eigen::Matrix3d m = R * d.asDiagonal() * R.transpose();
   s(i, 0) = m(0, 0);
   s(i, 1) = m(1, 1);

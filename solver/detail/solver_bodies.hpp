@@ -70,7 +70,7 @@ struct SolverBodies {
 
 // y = S a for a symmetric matrix stored as (xx, yy, zz, xy, xz, yz) in row i of S.
 template <class V>
-inline Eigen::Vector3d symMul(const V& s, std::int64_t i, const Eigen::Vector3d& a) {
+ICETANK_KERNEL inline Eigen::Vector3d symMul(const V& s, std::int64_t i, const Eigen::Vector3d& a) {
   return {s(i, 0) * a.x() + s(i, 3) * a.y() + s(i, 4) * a.z(),
           s(i, 3) * a.x() + s(i, 1) * a.y() + s(i, 5) * a.z(),
           s(i, 4) * a.x() + s(i, 5) * a.y() + s(i, 2) * a.z()};
@@ -78,7 +78,7 @@ inline Eigen::Vector3d symMul(const V& s, std::int64_t i, const Eigen::Vector3d&
 
 // Adds a.x(), ... to row i of a Vec3 view.
 template <class V>
-inline void add3(const V& v, std::int64_t i, const Eigen::Vector3d& a) {
+ICETANK_KERNEL inline void add3(const V& v, std::int64_t i, const Eigen::Vector3d& a) {
   v(i, 0) += a.x();
   v(i, 1) += a.y();
   v(i, 2) += a.z();
