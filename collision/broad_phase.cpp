@@ -62,7 +62,7 @@ template <class V>
 void growView(V& v, std::int64_t n, const char* label) {
   if (static_cast<std::int64_t>(v.extent(0)) >= n) return;
   v = V();   // free first
-  v = V(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), static_cast<std::size_t>(n + n / 4 + 16));
+  v = V(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), static_cast<std::size_t>(n + n / 16 + 16));
 }
 
 using Grid = BroadPhase::Grid;

@@ -11,7 +11,9 @@
 //
 // Output convention: BodyPair{a, b} with a < b as handle values. Floe-floe: two floe indices. Floe-rigid:
 // a = floe handle, b = rigid handle (the rigid bit makes it larger). Rigid-rigid: lower body index first.
-// Pairs are sorted by (a, b) and unique, identical at any thread count. Buffers are members and keep their
+// Pairs are sorted by (a, b) and unique, identical at any thread count. Each chunk of floes writes its pairs
+// into a fixed-capacity row of a View, sized from the last call's largest chunk (an overflowed chunk runs
+// again after the rows grow; kernels/buffer.hpp); the cell table is Views. Buffers are members and keep their
 // capacity, so once the field settles no step reallocates.
 //
 // The AABBs are read, not computed: call FloeBuffers::updateAabbs() after integration. Rigid AABBs are

@@ -18,7 +18,7 @@ namespace {
 constexpr Index kPairsPerBlock = 32;
 // Staging slots (kernels/buffer.hpp, nextSlotCapacity): the last call's largest block * 1.25 plus kSlotSlack;
 // the first call guesses (a jostled field makes about 2 contacts and 1 separating axis per pair).
-constexpr std::int64_t kSlotSlack = 32;
+constexpr std::int64_t kSlotSlack = 8;
 constexpr std::int64_t kFirstContactsPerBlock = 3 * kPairsPerBlock;
 constexpr std::int64_t kFirstAxesPerBlock = 2 * kPairsPerBlock;
 

@@ -11,8 +11,10 @@
 // floe-vessel and level ice-vessel, ice-boundary for floe-wall and floe-level ice), position_correction = 1,
 // and the impulses of the warm-start cache (zero where it has none).
 //
-// Parallel over fixed blocks of pairs: each block stages its contacts, an exclusive scan of the block
-// counts gives the rows, and a second parallel pass writes the columns (count / scan / fill).
+// Parallel over fixed blocks of pairs: each block stages its contacts and separating axes into its own
+// fixed-capacity rows of two Views (the SAT runs once; a block that overflows counts on without writing and
+// runs again after the rows grow, kernels/buffer.hpp), an exclusive scan of the block counts gives the rows,
+// and a second parallel pass writes the columns (count / scan / fill).
 //
 // Separating-axis cache: for every piece pair found separated, the axis is kept (keyed by stable body keys
 // and piece indices); next step's SAT tries it first and stops when it still separates.

@@ -49,15 +49,16 @@ ICETANK_KERNEL inline void storeQuat(const V& q, std::int64_t i, const Eigen::Qu
 // count exceeds the capacity runs again after the host grows the rows between launches; an exclusive scan of
 // the counts then places the blocks and a parallel copy compacts them. This returns the row capacity for the
 // next launch from the one held (`have`, 0 before the first), the largest block count of the last launch and
-// a guess for the first: grow when less than `slack` is left above the last count (not at every new
-// maximum), to last * 1.25 + slack; shrink only when more than 4 times that (a thinned field). A settled
-// field therefore neither overflows nor reallocates.
+// a guess for the first launch: the rows grow only when a launch overflows (grownSlotCapacity, then the
+// overflowed blocks re-run: rare, amortised over the steps a field takes to grow by a quarter), and shrink
+// only when more than 4 times too large (a thinned field). Growing ahead of an overflow would reallocate
+// whenever a count crept up, the overflow it avoids costs only its own blocks' re-run. A settled field
+// therefore neither overflows nor reallocates.
 inline std::int64_t nextSlotCapacity(std::int64_t have, std::int64_t last_max, std::int64_t first_guess,
                                      std::int64_t slack) {
   if (have == 0) return first_guess + slack;
   const std::int64_t wanted = last_max + last_max / 4 + slack;
-  if (have < last_max + slack || have > 4 * wanted) return wanted;
-  return have;
+  return have > 4 * wanted ? wanted : have;
 }
 // Capacity after a launch in which some block counted `max_count` items: enough for it, plus the margin.
 inline std::int64_t grownSlotCapacity(std::int64_t max_count, std::int64_t slack) {
