@@ -127,11 +127,21 @@ template <class Body>
 void parallelForBlocks(const char* label, Index n, Index block, const Body& body) {
   if (n <= 0) return;
   const Index n_blocks = (n + block - 1) / block;
-  detail::forEachBlock(label, n_blocks, [&](Index b) {
-    const Index begin = b * block;
-    const Index end = begin + block < n ? begin + block : n;
-    body(begin, end);
-  });
+  if constexpr (detail::kKokkosIsParallel) {
+    // By value: Kokkos copies the block functor to where it runs (a device), so it must hold the body, not a
+    // reference to it.
+    parallelFor(label, n_blocks, [=](Index b) {
+      const Index begin = b * block;
+      const Index end = begin + block < n ? begin + block : n;
+      body(begin, end);
+    });
+  } else {
+    detail::forEachBlock(label, n_blocks, [&](Index b) {
+      const Index begin = b * block;
+      const Index end = begin + block < n ? begin + block : n;
+      body(begin, end);
+    });
+  }
 }
 
 // Deterministic reduction: map(begin, end) -> T per fixed block, then combine(acc, part) serially in order.
