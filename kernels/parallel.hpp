@@ -12,6 +12,7 @@
 // depend on the thread count and combines the block results serially, in index order. Sorts go through
 // parallelSort, whose comparator must be a strict total order (checked in validation builds).
 #include "kernels/assert.hpp"
+#include "kernels/kernel.hpp"   // ICETANK_KERNEL
 
 #include <Kokkos_Core.hpp>
 #include <tbb/blocked_range.h>
@@ -22,15 +23,6 @@
 #include <cstdint>
 #include <vector>
 
-// ICETANK_KERNEL marks a function that a kernel body calls (ICETANK_KERNEL inline double f(...)): empty on
-// the host, where TBB or a host Kokkos runs the bodies; a device backend makes it KOKKOS_FUNCTION
-// (__host__ __device__), so that the same function compiles for both (docs/architecture.md lists which
-// kernels would build unchanged).
-#if defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ENABLE_HIP) || defined(KOKKOS_ENABLE_SYCL)
-#define ICETANK_KERNEL KOKKOS_FUNCTION
-#else
-#define ICETANK_KERNEL
-#endif
 
 namespace icetank {
 
@@ -135,11 +127,21 @@ template <class Body>
 void parallelForBlocks(const char* label, Index n, Index block, const Body& body) {
   if (n <= 0) return;
   const Index n_blocks = (n + block - 1) / block;
-  detail::forEachBlock(label, n_blocks, [&](Index b) {
-    const Index begin = b * block;
-    const Index end = begin + block < n ? begin + block : n;
-    body(begin, end);
-  });
+  if constexpr (detail::kKokkosIsParallel) {
+    // By value: Kokkos copies the block functor to where it runs (a device), so it must hold the body, not a
+    // reference to it.
+    parallelFor(label, n_blocks, [=](Index b) {
+      const Index begin = b * block;
+      const Index end = begin + block < n ? begin + block : n;
+      body(begin, end);
+    });
+  } else {
+    detail::forEachBlock(label, n_blocks, [&](Index b) {
+      const Index begin = b * block;
+      const Index end = begin + block < n ? begin + block : n;
+      body(begin, end);
+    });
+  }
 }
 
 // Deterministic reduction: map(begin, end) -> T per fixed block, then combine(acc, part) serially in order.
