@@ -15,9 +15,9 @@ namespace {
 // no count pass), and the slots are compacted in chunk order.
 constexpr Index kFloesPerChunk = 1024;
 // Slot size (nextSlotCapacity, kernels/buffer.hpp): the previous call's largest chunk count * 1.25 plus
-// kSlotSlack pairs; the first call guesses kFirstPairsPerFloe per floe (a packed field has about 3: six
+// kPairSlotSlack pairs; the first call guesses kFirstPairsPerFloe per floe (a packed field has about 3: six
 // neighbours, half of them with a higher index).
-constexpr std::int64_t kSlotSlack = 64;
+constexpr std::int64_t kPairSlotSlack = 64;
 constexpr std::int64_t kFirstPairsPerFloe = 4;
 
 struct Bounds2 {
@@ -359,7 +359,7 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   const auto have_slot = static_cast<std::int64_t>(chunk_slots_.extent(1));
   const std::int64_t first_guess = options_.first_slot_pairs >= 0 ? options_.first_slot_pairs
                                                                   : kFirstPairsPerFloe * std::min<Index>(n, kFloesPerChunk);
-  const std::int64_t slot_pairs = nextSlotCapacity(have_slot, max_chunk_pairs_, first_guess, kSlotSlack);
+  const std::int64_t slot_pairs = nextSlotCapacity(have_slot, max_chunk_pairs_, first_guess, kPairSlotSlack);
   if (have_chunks < n_chunks || slot_pairs != have_slot) {
     chunk_slots_ = PairSlots();   // free first: the old and the new slots need not be held at once
     chunk_slots_ = PairSlots(Kokkos::view_alloc("icetank::broad_phase::chunk_slots", Kokkos::WithoutInitializing),
@@ -413,7 +413,7 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   max_chunk_pairs_ = max_count;
   if (!overflowed_.empty()) {
     ++overflow_reruns_;
-    Kokkos::resize(chunk_slots_, chunk_slots_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_count, kSlotSlack)));
+    Kokkos::resize(chunk_slots_, chunk_slots_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_count, kPairSlotSlack)));
     const PairSlots slots = chunk_slots_;
     const Index* const rerun = overflowed_.data();
     parallelForCoarse("icetank::broad_phase::pairs_rerun", static_cast<Index>(overflowed_.size()),

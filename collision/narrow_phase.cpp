@@ -16,9 +16,9 @@ using namespace collision_detail;
 namespace {
 // Pairs per block: small enough to balance a field where a few vessel pairs cost far more than the rest.
 constexpr Index kPairsPerBlock = 32;
-// Staging slots (kernels/buffer.hpp, nextSlotCapacity): the last call's largest block * 1.25 plus kSlotSlack;
+// Staging slots (kernels/buffer.hpp, nextSlotCapacity): the last call's largest block * 1.25 plus kStagingSlotSlack;
 // the first call guesses (a jostled field makes about 2 contacts and 1 separating axis per pair).
-constexpr std::int64_t kSlotSlack = 8;
+constexpr std::int64_t kStagingSlotSlack = 8;
 constexpr std::int64_t kFirstContactsPerBlock = 3 * kPairsPerBlock;
 constexpr std::int64_t kFirstAxesPerBlock = 2 * kPairsPerBlock;
 
@@ -225,9 +225,9 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
     const auto have_blocks = static_cast<Index>(staged_.extent(0));
     const std::int64_t first = options_.first_slot_rows;
     const std::int64_t contact_slot = nextSlotCapacity(static_cast<std::int64_t>(staged_.extent(1)), max_block_contacts_,
-                                                       first >= 0 ? first : kFirstContactsPerBlock, kSlotSlack);
+                                                       first >= 0 ? first : kFirstContactsPerBlock, kStagingSlotSlack);
     const std::int64_t axis_slot = nextSlotCapacity(static_cast<std::int64_t>(axis_slots_.extent(1)), max_block_axes_,
-                                                    first >= 0 ? first : kFirstAxesPerBlock, kSlotSlack);
+                                                    first >= 0 ? first : kFirstAxesPerBlock, kStagingSlotSlack);
     // Rows for more blocks than asked when they must grow (the pair count wanders by a block or so per step).
     const auto rows = static_cast<std::size_t>(have_blocks < n_blocks ? n_blocks + n_blocks / 4 + 4 : have_blocks);
     if (have_blocks < n_blocks || contact_slot != static_cast<std::int64_t>(staged_.extent(1))) {
@@ -302,9 +302,9 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
   if (!overflowed_.empty()) {
     ++overflow_reruns_;
     if (max_contacts > static_cast<std::int64_t>(staged_.extent(1)))
-      Kokkos::resize(staged_, staged_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_contacts, kSlotSlack)));
+      Kokkos::resize(staged_, staged_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_contacts, kStagingSlotSlack)));
     if (max_axes > static_cast<std::int64_t>(axis_slots_.extent(1)))
-      Kokkos::resize(axis_slots_, axis_slots_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_axes, kSlotSlack)));
+      Kokkos::resize(axis_slots_, axis_slots_.extent(0), static_cast<std::size_t>(grownSlotCapacity(max_axes, kStagingSlotSlack)));
     const StagedSlots staged = staged_;
     const AxisSlots axes = axis_slots_;
     const std::int64_t* const rerun = overflowed_.data();

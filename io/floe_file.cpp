@@ -69,14 +69,6 @@ std::vector<std::string_view> splitBlanks(std::string_view line) {
   return tokens;
 }
 
-// The part of the text a person may print in a message (garbage bytes would garble the terminal).
-std::string printable(std::string_view token) {
-  std::string s;
-  for (char c : token.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
-  if (token.size() > 40) s += "...";
-  return s;
-}
-
 // A token that was meant as a number ("1,9", "5abc", "0x10", "nan", "-inf"), not as a keyword.
 bool looksNumeric(std::string_view token) {
   const char c = token[0];
@@ -128,12 +120,16 @@ class LineParser {
       const Keyword* k = findKeyword(tokens[i]);
       if (!k) {
         if (looksNumeric(tokens[i]))
-          fail("'" + printable(tokens[i]) + "' is not a finite decimal number (no nan, inf, hexadecimal, trailing "
+          fail("'" + printableExcerpt(tokens[i], 40) +
+               "' is not a finite decimal number (no nan, inf, hexadecimal, trailing "
                "text, or magnitude outside 2.2e-308..1.8e308); expected " +
-               (seen.empty() ? std::string("outline coordinates x y [m]") : "the values of keyword " + std::string(seen.back())));
+               (seen.empty() ? std::string("outline coordinates x y [m]")
+                             : "the values of keyword " + std::string(seen.back())));
         if (coords.empty() && seen.empty())
-          fail("'" + printable(tokens[i]) + "' is not a number: a floe line starts with the outline as x y pairs [m]");
-        fail("'" + printable(tokens[i]) + "' is neither a number nor a keyword; expected one of " + keywordList());
+          fail("'" + printableExcerpt(tokens[i], 40) +
+               "' is not a number: a floe line starts with the outline as x y pairs [m]");
+        fail("'" + printableExcerpt(tokens[i], 40) + "' is neither a number nor a keyword; expected one of " +
+             keywordList());
       }
       if (std::find(seen.begin(), seen.end(), tokens[i]) != seen.end())
         fail(std::string("keyword ") + k->name + " is given twice");

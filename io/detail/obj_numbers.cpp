@@ -26,13 +26,6 @@ std::vector<std::string_view> tokens(std::string_view line) {
   return out;
 }
 
-// The token as it may appear in a message (binary bytes would garble the terminal).
-std::string printable(std::string_view token) {
-  std::string s;
-  for (char c : token.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
-  return token.size() > 40 ? s + "..." : s;
-}
-
 class LineCheck {
  public:
   LineCheck(const std::string& path, std::size_t line_no) : path_(path), where_("line " + std::to_string(line_no)) {}
@@ -46,9 +39,10 @@ class LineCheck {
     for (std::size_t k = 1; k < t.size(); ++k) {
       double v = 0;
       if (!parseFiniteDouble(t[k], v))
-        fail("field " + std::to_string(k) + " of the `" + std::string(t[0]) + "` line, '" + printable(t[k]) +
+        fail("field " + std::to_string(k) + " of the `" + std::string(t[0]) + "` line, '" + printableExcerpt(t[k], 40) +
              "', is not a finite decimal number (no nan, inf, hexadecimal, trailing text, or magnitude outside "
-             "2.2e-308..1.8e308); expected " + expected);
+             "2.2e-308..1.8e308); expected " +
+             expected);
     }
     if (!count_ok)
       fail("the `" + std::string(t[0]) + "` line has " + std::to_string(n) + " numbers; expected " + expected);
@@ -65,12 +59,13 @@ class LineCheck {
         // Only the texture index may be empty ("7//3"); the vertex index never.
         const bool may_be_empty = part == 1 && slash != std::string_view::npos;
         if (!(index.empty() && may_be_empty) && (!parseInt64(index, i) || i == 0 || i > INT32_MAX || i < -INT32_MAX))
-          fail("corner " + std::to_string(k) + " of the `f` line, '" + printable(t[k]) +
+          fail("corner " + std::to_string(k) + " of the `f` line, '" + printableExcerpt(t[k], 40) +
                "', is not v, v/vt, v//vn or v/vt/vn with non-zero integer indices; expected e.g. 1 2 3 or 1/1/1");
         if (slash == std::string_view::npos) break;
         rest = rest.substr(slash + 1);
         if (part == 2)
-          fail("corner " + std::to_string(k) + " of the `f` line, '" + printable(t[k]) + "', has more than 3 indices");
+          fail("corner " + std::to_string(k) + " of the `f` line, '" + printableExcerpt(t[k], 40) +
+               "', has more than 3 indices");
       }
     }
   }

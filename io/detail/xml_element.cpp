@@ -11,13 +11,6 @@ namespace icetank::detail {
 
 namespace {
 
-// Text fit for a message (garbage bytes would garble the terminal).
-std::string printable(const std::string& s) {
-  std::string out;
-  for (char c : s.substr(0, 60)) out += (c >= 32 && c < 127) ? c : '?';
-  return s.size() > 60 ? out + "..." : out;
-}
-
 std::string joinNames(const std::vector<std::string>& names) {
   std::vector<std::string> sorted = names;
   std::sort(sorted.begin(), sorted.end());
@@ -67,8 +60,8 @@ void XmlElement::failAt(const std::string& sub, const std::string& problem) cons
 }
 
 void XmlElement::failWord(const std::string& where, const std::string& w, const std::string& list) const {
-  throw InputError(context_->file, where, "'" + printable(w) + "' is not accepted; expected one of " + list +
-                                              overrideNote(where));
+  throw InputError(context_->file, where,
+                   "'" + printableExcerpt(w, 60) + "' is not accepted; expected one of " + list + overrideNote(where));
 }
 
 std::optional<XmlElement> XmlElement::child(const char* name) {
@@ -113,7 +106,8 @@ bool XmlElement::number(const char* name, double& value, Range range) {
   XmlElement e(*n, path_ + "/" + name, *context_);
   const std::string t = e.ownText();
   double v = 0;
-  if (!parseFiniteDouble(t, v)) e.fail("'" + printable(t) + "' is not a number; expected a number " + range.describe());
+  if (!parseFiniteDouble(t, v))
+    e.fail("'" + printableExcerpt(t, 60) + "' is not a number; expected a number " + range.describe());
   if (!range.contains(v)) e.fail(messageNumber(v) + " is out of range; expected a number " + range.describe());
   value = v;
   return true;
@@ -125,7 +119,8 @@ bool XmlElement::integer(const char* name, std::int64_t& value, Range range) {
   XmlElement e(*n, path_ + "/" + name, *context_);
   const std::string t = e.ownText();
   std::int64_t v = 0;
-  if (!parseInt64(t, v)) e.fail("'" + printable(t) + "' is not an integer; expected an integer " + range.describe());
+  if (!parseInt64(t, v))
+    e.fail("'" + printableExcerpt(t, 60) + "' is not an integer; expected an integer " + range.describe());
   if (!range.contains(static_cast<double>(v)))
     e.fail(std::to_string(v) + " is out of range; expected an integer " + range.describe());
   value = v;
@@ -146,7 +141,7 @@ bool XmlElement::unsignedInteger(const char* name, std::uint64_t& value) {
   if (!n) return false;
   XmlElement e(*n, path_ + "/" + name, *context_);
   const std::string t = e.ownText();
-  if (!parseUint64(t, value)) e.fail("'" + printable(t) + "' is not an integer; expected an integer >= 0");
+  if (!parseUint64(t, value)) e.fail("'" + printableExcerpt(t, 60) + "' is not an integer; expected an integer >= 0");
   return true;
 }
 
@@ -176,7 +171,7 @@ bool XmlElement::attrNumber(const char* name, double& value, Range range) {
   double v = 0;
   const std::string where = std::string("@") + name;
   if (!parseFiniteDouble(t, v))
-    failAt(where, "'" + printable(t) + "' is not a number; expected a number " + range.describe());
+    failAt(where, "'" + printableExcerpt(t, 60) + "' is not a number; expected a number " + range.describe());
   if (!range.contains(v)) failAt(where, messageNumber(v) + " is out of range; expected a number " + range.describe());
   value = v;
   return true;
@@ -215,7 +210,8 @@ void XmlElement::finish() const {
         failAt(c.name(), "unknown element; expected one of: " + joinNames(asked_children_));
     } else if ((c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) && !asked_children_.empty() &&
                !trimBlanks(c.value()).empty()) {
-      fail("holds text '" + printable(std::string(trimBlanks(c.value()))) + "'; expected only child elements");
+      fail("holds text '" + printableExcerpt(std::string(trimBlanks(c.value())), 60) +
+           "'; expected only child elements");
     }
   }
   for (pugi::xml_attribute a = node_.first_attribute(); a; a = a.next_attribute())

@@ -2,8 +2,10 @@
 // The one exception type for bad user input: scenario values, meshes, floe files, sweep descriptions.
 // The message always names the file, the element (XML path, OBJ line or group, floe-file line) and what
 // would be accepted, so the user can fix the input without reading the source.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace icetank {
 
@@ -22,5 +24,9 @@ class InputError : public std::runtime_error {
 // A number as every input message prints it: 10 significant digits, so that a value quoted back to the user
 // reads as they wrote it (0.1, not 0.10000000000000001) and two messages about one value agree.
 std::string messageNumber(double value);
+
+// Text from a file as a message may quote it: printable ASCII only (other bytes become '?', so binary input
+// cannot garble the terminal), at most max_chars of it, "..." when cut.
+std::string printableExcerpt(std::string_view text, std::size_t max_chars);
 
 }  // namespace icetank

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 using namespace icetank;
 
 namespace {
@@ -66,7 +68,9 @@ TEST_CASE("a generated field written as a floe file reads back as the file field
   spec.d_min_m = 0.3; spec.d_max_m = 1; spec.concentration = 0.9;
   const TankSpec tank{10, 6, 2, true};
   const IceFieldResult r = generateIceField(spec, IceProperties{}, FluidProperties{}, tank);
-  const std::string path = (std::filesystem::temp_directory_path() / "icetank_icefield_roundtrip.txt").string();
+  // One file per process: CTest runs the suite at 1 and 2 threads side by side (and other checkouts may too).
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("icetank_icefield_roundtrip_" + std::to_string(::getpid()) + ".txt")).string();
   writeFloeFile(path, r.floes);
   IceFieldSpec file_spec = spec;   // the concentration is taken over the spec's rectangle
   file_spec.kind = IceFieldSpec::Kind::File;
