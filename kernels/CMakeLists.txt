@@ -1,6 +1,7 @@
-# kernels/: world state (SoA buffers), the plain types every stage shares (types/: scenario settings, step
-# records and events, the input error), the dispatch helper, geometry and per-body kernels (mass properties,
-# fluid forces, gravity, thrust, integration).
+# kernels/: the data layer and the first stage. Data: world/ (SoA floe buffers, rigid bodies, level ice,
+# checkpoint state, the validation pass) and types/ (scenario settings, step records and events, the input
+# error); tools every stage uses: the dispatch layer (parallel.hpp), assertions, geometry, math, mass
+# properties. The stage: dynamics/ (fluid forces, gravity and thrust, time integration).
 add_library(icetank_kernels STATIC
   runtime.cpp
   math/orientation.cpp
@@ -18,4 +19,4 @@ target_link_libraries(icetank_kernels
 # Mass properties of closed meshes (Sec. 4.1).
 target_sources(icetank_kernels PRIVATE mass_properties.cpp)
 # Fluid forces (Sec. 5.3.1), gravity and thrust (Sec. 5.3), time integration (Sec. 5.6).
-target_sources(icetank_kernels PRIVATE fluid_forces.cpp external_loads.cpp integrate.cpp)
+target_sources(icetank_kernels PRIVATE dynamics/fluid_forces.cpp dynamics/external_loads.cpp dynamics/integrate.cpp)

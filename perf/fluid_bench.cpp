@@ -2,7 +2,7 @@
 // and 2 threads, by the face clip and by the floating-prism closed form (ratios against the 1-thread run and
 // against the clip, in the same process; the hashes differ by round-off only), and the mesh fluid load of a
 // ship hull. Prints one machine-readable line per measurement.
-#include "kernels/fluid_forces.hpp"
+#include "kernels/dynamics/fluid_forces.hpp"
 #include "kernels/random.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/scene/hulls.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Internals of the fluid loads (kernels/fluid_forces.hpp): the part of a planar face that lies below the
+// Internals of the fluid loads (kernels/dynamics/fluid_forces.hpp): the part of a planar face that lies below the
 // water plane z = 0, and the submerged volume assembled from those parts.
 //
 // Why faces and not a volume clip: the submerged solid of a closed surface S cut by the plane is bounded by

@@ -63,7 +63,7 @@ void loadWorldState(StateReader& in, World& world) {
   world.env.current_mps = getVec3(in);
   world.floes.loadState(in);
   // The material table comes from the scenario, not the stream: a stored index past it is a corrupt or
-  // foreign checkpoint (input), refused here so that the kernels may assert it (kernels/fluid_forces.hpp).
+  // foreign checkpoint (input), refused here so that the kernels may assert it (kernels/dynamics/fluid_forces.hpp).
   for (std::int64_t i = 0; i < world.floes.size(); ++i)
     if (world.floes.material(i) >= world.ice_materials.size())
       in.fail("floe " + std::to_string(world.floes.id(i)) + " names material " +

@@ -13,7 +13,7 @@
 #include "collision/hull_slicer.hpp"
 #include "fracture/fracture.hpp"
 #include "io/result_writer.hpp"
-#include "kernels/fluid_forces.hpp"
+#include "kernels/dynamics/fluid_forces.hpp"
 #include "kernels/math/orientation.hpp"
 #include "kernels/parallel.hpp"
 #include "kernels/random.hpp"

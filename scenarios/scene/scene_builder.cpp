@@ -3,8 +3,8 @@
 
 #include "kernels/types/input_error.hpp"
 #include "io/obj_mesh.hpp"
-#include "kernels/external_loads.hpp"
-#include "kernels/fluid_forces.hpp"
+#include "kernels/dynamics/external_loads.hpp"
+#include "kernels/dynamics/fluid_forces.hpp"
 #include "kernels/mass_properties.hpp"
 #include "kernels/math/orientation.hpp"
 #include "scenarios/scene/hulls.hpp"

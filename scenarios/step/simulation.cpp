@@ -7,8 +7,8 @@
 #include "fracture/sheet_loads.hpp"
 #include "io/result_writer.hpp"
 #include "kernels/assert.hpp"
-#include "kernels/external_loads.hpp"
-#include "kernels/integrate.hpp"
+#include "kernels/dynamics/external_loads.hpp"
+#include "kernels/dynamics/integrate.hpp"
 #include "kernels/math/fnv_hash.hpp"
 #include "kernels/math/orientation.hpp"
 #include "kernels/parallel.hpp"
@@ -138,7 +138,7 @@ void Simulation::applyExternalLoads(double dt) {
     w.env.current_mps = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) * s.current0_mps;
   }
   clearLoads(w);
-  applyGravityAndFluid(w, dt);   // drag linearly implicit over the step (kernels/fluid_forces.hpp)
+  applyGravityAndFluid(w, dt);   // drag linearly implicit over the step (kernels/dynamics/fluid_forces.hpp)
   record_.thrust_force_N.setZero();
   record_.thrust_torque_Nm.setZero();
   record_.mooring_force_N.setZero();

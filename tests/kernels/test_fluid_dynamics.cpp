@@ -2,8 +2,8 @@
 // reach the terminal velocity of the drag law, and are carried by the current, against closed forms.
 #include <catch2/catch.hpp>
 
-#include "kernels/external_loads.hpp"
-#include "kernels/integrate.hpp"
+#include "kernels/dynamics/external_loads.hpp"
+#include "kernels/dynamics/integrate.hpp"
 
 #include <cmath>
 #include <memory>
@@ -118,7 +118,7 @@ TEST_CASE("a floe at rest in a current is carried towards the current speed as t
 TEST_CASE("a spinning floe's viscous angular drag decays the spin as the exact solution, even where explicit drag "
           "would reverse it", "[kernels][fluid][integration]") {
   // I dw/dt = -c |w| w about the vertical principal axis has w(t) = w0 / (1 + c w0 t / I), and the linearly
-  // implicit drag step w -> w / (1 + c |w| dt / I) is exactly that map (kernels/fluid_forces.hpp).
+  // implicit drag step w -> w / (1 + c |w| dt / I) is exactly that map (kernels/dynamics/fluid_forces.hpp).
   const double a = 0.5, h = 0.1, w0 = 40, dt = 0.02;
   const double z_eq = floeEquilibriumCenterZ(h, kRhoIce, kRhoWater);
   World w = floeWorld(a, h, z_eq);

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "kernels/detail/floating_prism.hpp"
-#include "kernels/fluid_forces.hpp"
+#include "kernels/dynamics/fluid_forces.hpp"
 #include "kernels/random.hpp"
 
 #include <cmath>

@@ -3,8 +3,8 @@
 // thrust in the vessel frame, and bitwise equality at 1 and 2 threads.
 #include <catch2/catch.hpp>
 
-#include "kernels/external_loads.hpp"
-#include "kernels/integrate.hpp"
+#include "kernels/dynamics/external_loads.hpp"
+#include "kernels/dynamics/integrate.hpp"
 #include "kernels/runtime.hpp"
 
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "kernels/types/input_error.hpp"
-#include "kernels/fluid_forces.hpp"
+#include "kernels/dynamics/fluid_forces.hpp"
 #include "scenarios/scene/hulls.hpp"
 
 #include <cmath>

@@ -125,7 +125,7 @@ inline Eigen::Quaterniond rotated(const Eigen::Quaterniond& q, const Eigen::Vect
   return a > 0 ? (Eigen::Quaterniond(Eigen::AngleAxisd(a, w.normalized())) * q).normalized() : q;
 }
 
-// The pipeline's convention (kernels/external_loads.hpp, kernels/integrate.hpp): loads accumulate in
+// The pipeline's convention (kernels/dynamics/external_loads.hpp, kernels/dynamics/integrate.hpp): loads accumulate in
 // force_N / torque_Nm, gravity included, then v += dt f / m. `extra` loads are kept from the caller.
 inline void applyGravityAndLoads(World& w, double dt) {
   FloeBuffers& f = w.floes;

@@ -2,8 +2,8 @@
 // External loads of one step (Metrikin 2014, Sec. 5.3): gravity, fluid forces, thrust, any other load.
 // Every function ADDS to the force/torque accumulators (world frame, about the centre of mass) except
 // clearLoads, which starts the step. Static and kinematic bodies may accumulate loads (for output: the
-// hull load of a towed vessel), but only dynamic ones are moved by them (kernels/integrate.hpp).
-#include "kernels/fluid_forces.hpp"
+// hull load of a towed vessel), but only dynamic ones are moved by them (kernels/dynamics/integrate.hpp).
+#include "kernels/dynamics/fluid_forces.hpp"
 #include "kernels/world/world.hpp"
 
 #include <Eigen/Core>
@@ -21,7 +21,7 @@ void applyGravityToBodies(World& world);
 
 // Buoyancy, drag and angular drag (Sec. 5.3.1) on every non-static rigid body with a fluid mesh;
 // implicit_drag_dt_s > 0 makes the drag of dynamic bodies linearly implicit over that step
-// (kernels/fluid_forces.hpp).
+// (kernels/dynamics/fluid_forces.hpp).
 void applyFluidToBodies(World& world, double implicit_drag_dt_s = 0);
 
 // Gravity and fluid loads of the whole world: floes (one fused kernel) and rigid bodies. The simulation

@@ -1,4 +1,4 @@
-#include "kernels/fluid_forces.hpp"
+#include "kernels/dynamics/fluid_forces.hpp"
 
 #include "kernels/assert.hpp"
 #include "kernels/buffer.hpp"

@@ -1,4 +1,4 @@
-#include "kernels/external_loads.hpp"
+#include "kernels/dynamics/external_loads.hpp"
 
 #include "kernels/parallel.hpp"
 

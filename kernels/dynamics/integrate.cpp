@@ -1,4 +1,4 @@
-#include "kernels/integrate.hpp"
+#include "kernels/dynamics/integrate.hpp"
 
 #include "kernels/buffer.hpp"
 #include "kernels/parallel.hpp"
