@@ -218,8 +218,8 @@ void BroadPhase::chooseGrid(const World& world) {
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
-  max_small_m_ = max_small > 0 ? max_small : 1.0;
-  cell_m_ = max_small_m_ / static_cast<double>(std::max(1, options_.cells_per_extent));
+  grid_.max_small_m = max_small > 0 ? max_small : 1.0;
+  grid_.cell_m = grid_.max_small_m / static_cast<double>(std::max(1, options_.cells_per_extent));
 
   const Bounds2 bounds = parallelReduceOrdered(
       "icetank::broad_phase::bounds", n, Bounds2{},
@@ -241,17 +241,17 @@ void BroadPhase::chooseGrid(const World& world) {
       });
   const std::int64_t n_small = n - static_cast<std::int64_t>(big_.size());
   if (n_small == 0) {
-    origin_x_ = origin_y_ = 0;
-    nx_ = ny_ = 1;
+    grid_.origin_x = grid_.origin_y = 0;
+    grid_.nx = grid_.ny = 1;
   } else {
-    origin_x_ = bounds.min_x;
-    origin_y_ = bounds.min_y;
-    nx_ = static_cast<std::int64_t>(std::floor((bounds.max_x - origin_x_) / cell_m_)) + 1;
-    ny_ = static_cast<std::int64_t>(std::floor((bounds.max_y - origin_y_) / cell_m_)) + 1;
+    grid_.origin_x = bounds.min_x;
+    grid_.origin_y = bounds.min_y;
+    grid_.nx = static_cast<std::int64_t>(std::floor((bounds.max_x - grid_.origin_x) / grid_.cell_m)) + 1;
+    grid_.ny = static_cast<std::int64_t>(std::floor((bounds.max_y - grid_.origin_y) / grid_.cell_m)) + 1;
   }
   // A dense table costs O(cells) (4 B each); use it only when the grid is compact relative to the floe count.
-  const double n_cells = static_cast<double>(nx_) * static_cast<double>(ny_);
-  dense_ = !options_.force_sorted_cells && n_cells <= 8.0 * static_cast<double>(n_small) + 4096.0;
+  const double n_cells = static_cast<double>(grid_.nx) * static_cast<double>(grid_.ny);
+  grid_.dense = !options_.force_sorted_cells && n_cells <= 8.0 * static_cast<double>(n_small) + 4096.0;
 }
 
 void BroadPhase::buildCells(const World& world) {
@@ -262,8 +262,8 @@ void BroadPhase::buildCells(const World& world) {
   growView(floe_cell_, n, "icetank::broad_phase::floe_cell");
   const auto cell_of = floe_cell_;
   const auto is_big = is_big_;
-  const double ox = origin_x_, oy = origin_y_, inv_h = 1.0 / cell_m_;
-  const std::int64_t nx = nx_;
+  const double ox = grid_.origin_x, oy = grid_.origin_y, inv_h = 1.0 / grid_.cell_m;
+  const std::int64_t nx = grid_.nx;
   parallelFor("icetank::broad_phase::cell_keys", n, [=](Index i) {
     const double cx = 0.5 * (lo(i, 0) + hi(i, 0)), cy = 0.5 * (lo(i, 1) + hi(i, 1));
     const auto ix = static_cast<std::int64_t>(std::floor((cx - ox) * inv_h));
@@ -271,15 +271,15 @@ void BroadPhase::buildCells(const World& world) {
     cell_of(i) = static_cast<std::uint64_t>(iy * nx + ix);
   });
   const std::int64_t n_small = n - static_cast<std::int64_t>(big_.size());
-  growView(entries_, n_small, "icetank::broad_phase::entries");
-  n_entries_ = n_small;
-  n_keys_ = 0;
-  CellEntry* const entries = entries_.data();
-  if (dense_) {
+  growView(grid_.entries, n_small, "icetank::broad_phase::entries");
+  grid_.n_entries = n_small;
+  grid_.n_keys = 0;
+  CellEntry* const entries = grid_.entries.data();
+  if (grid_.dense) {
     // Counting sort by cell: O(N + cells), and floes stay in index order inside a cell.
-    const auto n_cells = static_cast<std::int64_t>(nx_ * ny_);
-    growView(cell_begin_, n_cells + 1, "icetank::broad_phase::cell_begin");
-    std::uint32_t* const begin = cell_begin_.data();
+    const auto n_cells = static_cast<std::int64_t>(grid_.nx * grid_.ny);
+    growView(grid_.cell_begin, n_cells + 1, "icetank::broad_phase::cell_begin");
+    std::uint32_t* const begin = grid_.cell_begin.data();
     std::fill(begin, begin + n_cells + 1, 0u);
     for (Index i = 0; i < n; ++i)
       if (!is_big(i)) ++begin[cell_of(i) + 1];
@@ -301,35 +301,22 @@ void BroadPhase::buildCells(const World& world) {
   parallelSort("icetank::broad_phase::sort_cells", entries, entries + n_small,
                [](const CellEntry& x, const CellEntry& y) { return x.cell != y.cell ? x.cell < y.cell : x.floe < y.floe; });
   // At most one key per entry, plus the sentinel.
-  growView(cell_keys_, n_small, "icetank::broad_phase::cell_keys");
-  growView(cell_key_begin_, n_small + 1, "icetank::broad_phase::cell_key_begin");
+  growView(grid_.cell_keys, n_small, "icetank::broad_phase::cell_keys");
+  growView(grid_.cell_key_begin, n_small + 1, "icetank::broad_phase::cell_key_begin");
   for (std::int64_t k = 0; k < n_small; ++k) {
     if (k == 0 || entries[k].cell != entries[k - 1].cell) {
-      cell_keys_(n_keys_) = entries[k].cell;
-      cell_key_begin_(n_keys_) = k;
-      ++n_keys_;
+      grid_.cell_keys(grid_.n_keys) = entries[k].cell;
+      grid_.cell_key_begin(grid_.n_keys) = k;
+      ++grid_.n_keys;
     }
   }
-  cell_key_begin_(n_keys_) = n_small;
+  grid_.cell_key_begin(grid_.n_keys) = n_small;
 }
 
 BroadPhase::Grid BroadPhase::grid(const World& world) const {
-  Grid g;
-  g.entries = entries_;
-  g.cell_begin = cell_begin_;
-  g.cell_keys = cell_keys_;
-  g.cell_key_begin = cell_key_begin_;
+  Grid g = grid_;   // Views by value: the same allocations, no copy of their contents
   g.lo = world.floes.aabb_min_m;
   g.hi = world.floes.aabb_max_m;
-  g.n_entries = n_entries_;
-  g.n_keys = n_keys_;
-  g.nx = nx_;
-  g.ny = ny_;
-  g.origin_x = origin_x_;
-  g.origin_y = origin_y_;
-  g.cell_m = cell_m_;
-  g.max_small_m = max_small_m_;
-  g.dense = dense_;
   return g;
 }
 
@@ -503,9 +490,9 @@ double BroadPhase::bytesPerFloe() const {
   if (n_floes_ == 0) return 0;
   double bytes =
       static_cast<double>(is_big_.extent(0) * sizeof(std::uint8_t) + floe_cell_.extent(0) * sizeof(std::uint64_t) +
-                          entries_.extent(0) * sizeof(CellEntry) + cell_begin_.extent(0) * sizeof(std::uint32_t) +
-                          cell_keys_.extent(0) * sizeof(std::uint64_t) +
-                          cell_key_begin_.extent(0) * sizeof(std::int64_t) +
+                          grid_.entries.extent(0) * sizeof(CellEntry) + grid_.cell_begin.extent(0) * sizeof(std::uint32_t) +
+                          grid_.cell_keys.extent(0) * sizeof(std::uint64_t) +
+                          grid_.cell_key_begin.extent(0) * sizeof(std::int64_t) +
                           chunk_counts_.extent(0) * sizeof(std::int64_t) +
                           chunk_slots_.extent(0) * chunk_slots_.extent(1) * sizeof(BodyPair) +
                           (main_.capacity() + extra_.capacity()) * sizeof(BodyPair));

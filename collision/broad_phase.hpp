@@ -72,9 +72,9 @@ class BroadPhase {
   // Fills `pairs` (cleared first) with all overlapping pairs, sorted by (a, b). See the header comment.
   void findPairs(const World& world, std::vector<BodyPair>& pairs);
 
-  double cellSize_m() const { return cell_m_; }                 // grid cell edge of the last call [m]
+  double cellSize_m() const { return grid_.cell_m; }            // grid cell edge of the last call [m]
   std::int64_t bigFloeCount() const { return static_cast<std::int64_t>(big_.size()); }  // last call
-  bool usedDenseCells() const { return dense_; }                // last call's cell table kind
+  bool usedDenseCells() const { return grid_.dense; }           // last call's cell table kind
   // Calls so far in which a chunk's pairs overflowed its slot and the chunk ran again (tests).
   std::int64_t overflowReruns() const { return overflow_reruns_; }
   // Bytes held by the broad phase's buffers per floe of the last call (for the performance figures).
@@ -111,21 +111,14 @@ class BroadPhase {
   void largeBodyPairs(const World& world);
 
   Options options_;
-  double cell_m_ = 1.0;
-  double max_small_m_ = 1.0;   // largest xy extent of a small floe [m]: the reach of a query
-  double origin_x_ = 0, origin_y_ = 0;
-  std::int64_t nx_ = 1, ny_ = 1;
-  bool dense_ = true;
   std::int64_t n_floes_ = 0;
-  // Views, grown geometrically and rebuilt every call (the Grid above holds them).
+  // The cell table and its geometry, rebuilt every call (Views grown geometrically); grid() hands a kernel a
+  // copy by value with the floes' AABBs added.
+  Grid grid_;
+  // Per-floe scratch Views, grown geometrically and rebuilt every call.
   Buffer<std::uint8_t> is_big_;               // per floe
   std::vector<std::uint32_t> big_;            // indices of big floes, ascending (host: few)
   Buffer<std::uint64_t> floe_cell_;           // per floe: cell key of its AABB centre
-  Buffer<CellEntry> entries_;                 // [0, n_entries_): small floes sorted by (cell, floe)
-  Buffer<std::uint32_t> cell_begin_;          // dense table: ncells + 1 offsets into entries_
-  Buffer<std::uint64_t> cell_keys_;           // sorted table: [0, n_keys_) unique cells ...
-  Buffer<std::int64_t> cell_key_begin_;       // ... and their offsets (+1 sentinel)
-  std::int64_t n_entries_ = 0, n_keys_ = 0;
   // Per chunk of floes, a fixed-size slot for its floe-floe pairs (row c), sorted; sized between launches.
   using PairSlots = Kokkos::View<BodyPair**, Kokkos::LayoutRight>;
   PairSlots chunk_slots_;
