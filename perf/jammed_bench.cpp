@@ -5,6 +5,8 @@
 //
 //   jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] [--write-floes FILE]
 //                [--from-floes FILE] [--box-hull] [--checkpoint-out FILE] [--from-checkpoint FILE] [--callgrind]
+//                [--jam-iterations I] [--settle-steps S] [--solver pgs|apgd|nncg] [--tolerance T]
+//                [--max-iterations I] [--threads LIST]
 //
 // The jammed state is a checkpoint (docs/output.md "Checkpoints"), so both thread counts start from the same
 // bits and must end with the same hash. Prints per thread count: floes, manifolds and contact points per step,
@@ -18,6 +20,13 @@
 // --checkpoint-out FILE keeps the jammed state (a checkpoint of this scene); --from-checkpoint FILE times from
 // it without jamming (the same --floes and --box-hull; under valgrind this is the way in: a jammed pack
 // overlaps by the solver's penetration and rafted floes, which a floe file refuses).
+// --jam-iterations I: the jam is driven with I fixed PGS iterations per step instead of the default error
+// control (a large field takes thousands of steps to compact, and at the default tolerance each of them costs
+// seconds), then --settle-steps S steps at the scene's own solver settings before the state is kept, so that
+// the timed steps do not start from the softer pack of the fixed count. Only the preparation changes: the
+// timed steps always run the scene's solver, or the one given by --solver / --tolerance (the APGD comparison;
+// the scenario text, hence the checkpoint's fingerprint, is the same). --threads LIST: the thread counts to
+// time ("1,2" by default; "2" alone for the largest fields).
 #include "io/floe_file.hpp"
 #include "kernels/runtime.hpp"
 #include "scenarios/bench/bench_jammed_scene.hpp"
@@ -63,9 +72,26 @@ struct Timed {
   StageTimes stage_ms{};
   double manifolds = 0, contacts = 0, iterations = 0;
   std::vector<double> residual;
+  Eigen::Vector3d hull_force_N = Eigen::Vector3d::Zero();  // mean over the steps of the ice load on the hull
   std::int64_t capped = 0, floes = 0;
   std::uint64_t hash = 0;
 };
+
+// The solver of the timed steps: the scene's, or the one named on the command line.
+struct SolverChoice {
+  std::string solver;      // "" : the scene's
+  double tolerance = -1;   // < 0: the scene's
+  int max_iterations = 0;  // 0: the scene's cap
+};
+
+Scenario withSolver(Scenario sc, const SolverChoice& c) {
+  if (c.solver == "apgd") sc.simulation.solver = SimulationSettings::Solver::Apgd;
+  if (c.solver == "pgs") sc.simulation.solver = SimulationSettings::Solver::Pgs;
+  if (c.solver == "nncg") sc.simulation.solver = SimulationSettings::Solver::Nncg;
+  if (c.tolerance >= 0) sc.simulation.solver_tolerance = c.tolerance;
+  if (c.max_iterations > 0) sc.simulation.solver_max_iterations = c.max_iterations;
+  return sc;
+}
 
 Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t steps, bool callgrind) {
   SimulationOptions o;
@@ -85,6 +111,7 @@ Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t s
     t.contacts += static_cast<double>(sim.lastRecord().contacts);
     t.iterations += sim.lastRecord().solver_iterations;
     t.residual.push_back(sim.lastRecord().solver_residual);
+    t.hull_force_N += sim.lastRecord().contact_force_N;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (callgrind) CALLGRIND_TOGGLE_COLLECT;
@@ -94,10 +121,40 @@ Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t s
   t.manifolds /= k;
   t.contacts /= k;
   t.iterations /= k;
+  t.hull_force_N /= k;
   t.capped = sim.solverCappedSteps() - capped0;
   t.floes = sim.world().floes.size();
   t.hash = sim.stateHash();
   return t;
+}
+
+// S steps at the scene's own solver from the jam's checkpoint, continuing the jam's output directory (a
+// restart continues its result file); returns the checkpoint after them ("" on failure).
+std::string settle(const Scenario& sc, const std::string& jam_checkpoint, std::int64_t steps, const fs::path& dir) {
+  SimulationOptions o;
+  o.restart = std::make_shared<const Checkpoint>(readCheckpointFile(jam_checkpoint));
+  o.restart_path = jam_checkpoint;
+  o.output_directory = dir.string();
+  o.checkpoint_interval_wall_s = 0;
+  Simulation sim(sc, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  double iterations = 0;
+  for (std::int64_t k = 0; k < steps; ++k) {
+    sim.step();
+    iterations += sim.lastRecord().solver_iterations;
+  }
+  std::printf(
+      "# settled: %lld steps at the scene's solver (%.0f iterations per step, %.1f s wall), %.2f manifolds "
+      "per floe\n",
+      static_cast<long long>(steps), iterations / static_cast<double>(steps),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      static_cast<double>(sim.lastManifolds()) / static_cast<double>(sim.world().floes.size()));
+  std::string why;
+  if (!sim.writeCheckpoint(&why)) {
+    std::fprintf(stderr, "jammed_bench: no checkpoint after settling: %s\n", why.c_str());
+    return "";
+  }
+  return sim.checkpointPath();
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -108,9 +165,11 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::int64_t floes = 10000, steps = 20, jam_steps = 4000;
+  std::int64_t floes = 10000, steps = 20, jam_steps = 4000, settle_steps = 0;
+  int jam_iterations = 0;
   double min_manifolds = 2.0;
-  std::string write_floes, from_floes, checkpoint_out, from_checkpoint;
+  std::string write_floes, from_floes, checkpoint_out, from_checkpoint, thread_list = "1,2";
+  SolverChoice timed_solver;
   bool callgrind = false, box_hull = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -125,13 +184,39 @@ int main(int argc, char** argv) {
     else if (a == "--box-hull") box_hull = true;
     else if (a == "--checkpoint-out" && has_value) checkpoint_out = argv[++i];
     else if (a == "--from-checkpoint" && has_value) from_checkpoint = argv[++i];
+    else if (a == "--jam-iterations" && has_value) jam_iterations = std::atoi(argv[++i]);
+    else if (a == "--settle-steps" && has_value) settle_steps = std::atoll(argv[++i]);
+    else if (a == "--solver" && has_value) timed_solver.solver = argv[++i];
+    else if (a == "--tolerance" && has_value) timed_solver.tolerance = std::atof(argv[++i]);
+    else if (a == "--max-iterations" && has_value) timed_solver.max_iterations = std::atoi(argv[++i]);
+    else if (a == "--threads" && has_value) thread_list = argv[++i];
     else {
-      std::fprintf(stderr, "usage: jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] "
-                           "[--write-floes FILE] [--from-floes FILE] [--box-hull] [--checkpoint-out FILE] "
-                           "[--from-checkpoint FILE] [--callgrind]\n");
+      std::fprintf(stderr,
+                   "usage: jammed_bench [--floes N] [--steps K] [--jam-steps J] [--min-manifolds M] "
+                   "[--write-floes FILE] [--from-floes FILE] [--box-hull] [--checkpoint-out FILE] "
+                   "[--from-checkpoint FILE] [--callgrind] [--jam-iterations I] [--settle-steps S] "
+                   "[--solver pgs|apgd|nncg] [--tolerance T] [--max-iterations I] [--threads LIST]\n");
       return 2;
     }
   }
+  if (!timed_solver.solver.empty() && timed_solver.solver != "pgs" && timed_solver.solver != "apgd" &&
+      timed_solver.solver != "nncg") {
+    std::fprintf(stderr, "jammed_bench: --solver must be pgs, apgd or nncg, not '%s'\n", timed_solver.solver.c_str());
+    return 2;
+  }
+  std::vector<int> thread_counts;
+  for (std::size_t p = 0; p < thread_list.size();) {
+    const std::size_t q = std::min(thread_list.find(',', p), thread_list.size());
+    const int t = std::atoi(thread_list.substr(p, q - p).c_str());
+    if (t < 1) {
+      std::fprintf(stderr, "jammed_bench: --threads takes a comma-separated list of counts >= 1, not '%s'\n",
+                   thread_list.c_str());
+      return 2;
+    }
+    thread_counts.push_back(t);
+    p = q + 1;
+  }
+  if (callgrind) thread_counts = {1};
   Runtime runtime(2);
   const Scenario sc = jammedScenario(floes, from_floes, box_hull);
   const fs::path dir = fs::temp_directory_path() / ("icetank_jammed_" + std::to_string(::getpid()));
@@ -143,7 +228,13 @@ int main(int argc, char** argv) {
     SimulationOptions o;
     o.output_directory = dir.string();
     o.checkpoint_interval_wall_s = 0;
-    Simulation sim(sc, o);
+    Scenario jam_sc = sc;
+    if (jam_iterations > 0) {
+      jam_sc.simulation.solver = SimulationSettings::Solver::Pgs;
+      jam_sc.simulation.solver_max_iterations = jam_iterations;
+      jam_sc.simulation.solver_tolerance = 0;  // exactly jam_iterations
+    }
+    Simulation sim(jam_sc, o);
     const auto t0 = std::chrono::steady_clock::now();
     std::int64_t k = 0, best_step = 0;
     double per_floe = 0, best = 0;
@@ -184,6 +275,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     checkpoint = sim.checkpointPath();
+    if (settle_steps > 0) checkpoint = settle(sc, checkpoint, settle_steps, dir);
+    if (checkpoint.empty()) return 1;
     if (!checkpoint_out.empty()) {
       fs::copy_file(checkpoint, checkpoint_out, fs::copy_options::overwrite_existing);
       std::printf("# jammed state written to %s\n", checkpoint_out.c_str());
@@ -191,29 +284,37 @@ int main(int argc, char** argv) {
   }
 
   // 2. The same K steps from the jammed state at 1 and 2 threads.
-  std::vector<int> thread_counts = callgrind ? std::vector<int>{1} : std::vector<int>{1, 2};
+  const Scenario timed_sc = withSolver(sc, timed_solver);
+  std::printf("# timed steps: solver %s, tolerance %g, cap %d iterations\n",
+              timed_sc.simulation.solver == SimulationSettings::Solver::Apgd   ? "apgd"
+              : timed_sc.simulation.solver == SimulationSettings::Solver::Nncg ? "nncg"
+                                                                               : "pgs",
+              timed_sc.simulation.solver_tolerance, timed_sc.simulation.solver_max_iterations);
   std::vector<Timed> results;
   for (int threads : thread_counts) {
     runtime.setThreads(threads);
-    results.push_back(timedRun(sc, checkpoint, steps, callgrind));
+    results.push_back(timedRun(timed_sc, checkpoint, steps, callgrind));
     const Timed& t = results.back();
-    std::printf("jammed floes=%lld threads=%d steps=%lld manifolds_per_step=%.0f manifolds_per_floe=%.2f "
-                "contact_points_per_step=%.0f solver_iterations=%.1f residual_p50_mps=%.2e residual_p95_mps=%.2e "
-                "capped_steps=%lld ms_per_step=%.2f ns_per_manifold_iteration=%.2f hash=0x%016llx\n",
-                static_cast<long long>(t.floes), threads, static_cast<long long>(steps), t.manifolds,
-                t.manifolds / static_cast<double>(t.floes), t.contacts, t.iterations, percentile(t.residual, 50),
-                percentile(t.residual, 95), static_cast<long long>(t.capped), t.ms_per_step,
-                1e6 * t.stage_ms[kStageSolve] / std::max(1.0, t.manifolds * t.iterations), static_cast<unsigned long long>(t.hash));
+    std::printf(
+        "jammed floes=%lld threads=%d steps=%lld manifolds_per_step=%.0f manifolds_per_floe=%.2f "
+        "contact_points_per_step=%.0f solver_iterations=%.1f residual_p50_mps=%.2e residual_p95_mps=%.2e "
+        "capped_steps=%lld ms_per_step=%.2f ns_per_manifold_iteration=%.2f hull_force_N=(%.6e,%.6e,%.6e) "
+        "hash=0x%016llx\n",
+        static_cast<long long>(t.floes), threads, static_cast<long long>(steps), t.manifolds,
+        t.manifolds / static_cast<double>(t.floes), t.contacts, t.iterations, percentile(t.residual, 50),
+        percentile(t.residual, 95), static_cast<long long>(t.capped), t.ms_per_step,
+        1e6 * t.stage_ms[kStageSolve] / std::max(1.0, t.manifolds * t.iterations), t.hull_force_N.x(),
+        t.hull_force_N.y(), t.hull_force_N.z(), static_cast<unsigned long long>(t.hash));
   }
   for (std::size_t s = 0; s < kStageNames.size(); ++s) {
     std::printf("jammed_stage stage=%s", kStageNames[s]);
     for (std::size_t r = 0; r < results.size(); ++r)
       std::printf(" ms_t%d=%.3f", thread_counts[r], results[r].stage_ms[s]);
-    if (results.size() == 2 && results[1].stage_ms[s] > 0)
+    if (results.size() == 2 && thread_counts[0] == 1 && thread_counts[1] == 2 && results[1].stage_ms[s] > 0)
       std::printf(" parallel_efficiency=%.2f", results[0].stage_ms[s] / (2.0 * results[1].stage_ms[s]));
     std::printf("\n");
   }
-  if (results.size() == 2)
+  if (results.size() == 2 && thread_counts[0] == 1 && thread_counts[1] == 2)
     std::printf("ratio=speedup_2_threads value=%.3f parallel_efficiency=%.3f same_hash=%s\n",
                 results[0].ms_per_step / results[1].ms_per_step, results[0].ms_per_step / (2 * results[1].ms_per_step),
                 results[0].hash == results[1].hash ? "yes" : "NO");

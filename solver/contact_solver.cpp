@@ -50,7 +50,7 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   const bool vessel_dynamic = vessel_index_ >= 0 && bodies_.dynamic(vessel_index_);
   // APGD treats every row alike (no colours), so it never needs the vessel's copies.
   const bool split = settings.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting &&
-                     settings.method == SimulationSettings::Solver::Pgs && vessel_dynamic;
+                     settings.method != SimulationSettings::Solver::Apgd && vessel_dynamic;
 
   // Colouring input, and the vessel copies of mass splitting (one per vessel manifold, then one per joint).
   ColouringInput& in = colouring_input_;
@@ -217,13 +217,16 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
   const bool pyramid = settings.friction == SimulationSettings::Friction::Pyramid;
   const bool has_copies = bodies_.copies > 0;
   const bool controlled = settings.tolerance > 0;
+  const bool nncg = settings.method == SimulationSettings::Solver::Nncg;  // nncg_step.hpp
   // The rows in sweep order (pgs_rows.hpp), with the warm-started impulses; copied back at the end.
   buildPgsRows(colouring_, slot_manifold_, rows_, contacts, bodies_, pgs_rows_);
   loadPgsImpulses(pgs_rows_, contacts);
+  if (nncg) startNncg(pgs_rows_, nncg_);
   const PgsVelocityKernel iterate(pgs_rows_, bodies_, pyramid);
   const auto change_scale = pgs_rows_.change_scale_Ns;
   const std::int64_t slots = pgs_rows_.slots;
   ConvergenceMonitor monitor;
+  double previous_step_squared = 0;
   stats.converged = !controlled;
   for (int it = 0; it < settings.max_iterations; ++it) {
     sweepPgsRows(pgs_rows_, iterate);
@@ -235,28 +238,35 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
     }
     if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
     stats.iterations = it + 1;
+    const bool last = it + 1 == settings.max_iterations;
     // At a fixed count only the last window of iterations is monitored: enough for the reported estimate,
-    // and the other iterations skip the reduction.
-    if (controlled || it + 1 + ConvergenceMonitor::kWindow >= settings.max_iterations) {
-      // Largest impulse change and impulse of this iteration (max is exact in any order; blocks keep it
-      // ordered).
-      using Pair = Eigen::Vector2d;
-      const Pair r = parallelReduceOrdered<Pair>(
-          "icetank::solver::change", slots, Pair(0, 0),
-          [=](Index b, Index e) {
-            Pair p(0, 0);
-            for (Index m = b; m < e; ++m)
-              p = Pair(maxOf(p.x(), change_scale(m, 0)), maxOf(p.y(), change_scale(m, 1)));
-            return p;
-          },
-          [](const Pair& p, const Pair& q) { return Pair(maxOf(p.x(), q.x()), maxOf(p.y(), q.y())); });
-      stats.last_change_Ns = maxOf(joint_change, r.x());
-      const bool done = monitor.converged(stats.last_change_Ns, maxOf(joint_scale, r.y()), settings.tolerance);
-      stats.error_estimate = monitor.relativeError();
-      if (controlled && done) {
-        stats.converged = true;
-        break;
-      }
+    // and the other iterations skip the reduction (NNCG needs its |r|^2 every iteration).
+    if (!(controlled || nncg || it + 1 + ConvergenceMonitor::kWindow >= settings.max_iterations)) continue;
+    // Largest impulse change and impulse of this iteration (max is exact in any order; blocks keep it
+    // ordered), and the sum of the squared changes (ordered blocks: the same bits at any thread count).
+    using Sums = Eigen::Vector3d;
+    const Sums r = parallelReduceOrdered<Sums>(
+        "icetank::solver::change", slots, Sums(0, 0, 0),
+        [=](Index b, Index e) {
+          Sums p(0, 0, 0);
+          for (Index m = b; m < e; ++m)
+            p = Sums(maxOf(p.x(), change_scale(m, 0)), maxOf(p.y(), change_scale(m, 1)), p.z() + change_scale(m, 2));
+          return p;
+        },
+        [](const Sums& p, const Sums& q) { return Sums(maxOf(p.x(), q.x()), maxOf(p.y(), q.y()), p.z() + q.z()); });
+    stats.last_change_Ns = maxOf(joint_change, r.x());
+    const bool done = monitor.converged(stats.last_change_Ns, maxOf(joint_scale, r.y()), settings.tolerance);
+    stats.error_estimate = monitor.relativeError();
+    if (controlled && done) {
+      stats.converged = true;
+      break;
+    }
+    // The conjugate step, never after the last sweep: the solve ends on projected impulses.
+    if (nncg && !last) {
+      const double beta = nncgBeta(r.z(), previous_step_squared);
+      previous_step_squared = r.z();
+      sweepPgsRows(pgs_rows_, NncgStepKernel(pgs_rows_, nncg_, bodies_, beta));
+      if (has_copies) bodies_.averageCopies(vessel_index_, bodies_.v_mps, bodies_.w_radps);
     }
   }
   storePgsImpulses(pgs_rows_, contacts);

@@ -26,6 +26,7 @@
 #include "solver/apgd_workspace.hpp"
 #include "solver/detail/contact_rows.hpp"
 #include "solver/detail/joint_rows.hpp"
+#include "solver/detail/nncg_step.hpp"
 #include "solver/detail/pgs_rows.hpp"
 #include "solver/detail/solver_bodies.hpp"
 #include "solver/graph_colouring.hpp"
@@ -130,6 +131,7 @@ class ContactSolver {
   solver_detail::SolverBodies bodies_;
   solver_detail::ContactRows rows_;
   solver_detail::PgsRows pgs_rows_;   // the rows in sweep order for the PGS iterations (pgs_rows.hpp)
+  solver_detail::NncgState nncg_;     // the conjugate directions of <solver>nncg (nncg_step.hpp)
   std::vector<solver_detail::JointRows> joint_rows_;
   ApgdWorkspace apgd_;
   Vec3Buffer pseudo_v_{"solver.pseudo_v_mps", 0};

@@ -99,7 +99,7 @@ void readSimulationSection(XmlElement& e, SimulationSettings& s) {
     s.steps = stepsForDuration(e, duration_s, s.time_step_s);
   }
   using S = SimulationSettings::Solver;
-  e.word("solver", s.solver, {{"pgs", S::Pgs}, {"apgd", S::Apgd}});
+  e.word("solver", s.solver, {{"pgs", S::Pgs}, {"apgd", S::Apgd}, {"nncg", S::Nncg}});
   const bool has_tolerance = e.number("solver_tolerance", s.solver_tolerance, closed(0, 1));
   e.integer("solver_max_iterations", s.solver_max_iterations, closed(1, 100000));
   int fixed_iterations = 0;

@@ -29,7 +29,9 @@ struct SimulationSettings {
   // Contact solver (docs/solver.md). Error control: iterate until the estimated impulse error relative to the
   // step's largest impulse is below solver_tolerance; at most solver_max_iterations.
   // solver_tolerance = 0 runs exactly solver_max_iterations (the paper's fixed count, <solver_iterations>).
-  enum class Solver { Pgs, Apgd } solver = Solver::Pgs;
+  // pgs: graph-coloured projected Gauss-Seidel; apgd: accelerated projected gradient descent; nncg: PGS with
+  // the nonsmooth nonlinear conjugate gradient step (docs/solver.md).
+  enum class Solver { Pgs, Apgd, Nncg } solver = Solver::Pgs;
   double solver_tolerance = 3e-3;   // dimensionless: estimated impulse error / largest impulse of the step
   int solver_max_iterations = 2000;
   double solver_reference_speed_mps = 0;   // 0: derived from the scene (referenceSpeed, scenarios/); residual scale

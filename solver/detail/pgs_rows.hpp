@@ -46,7 +46,8 @@ struct PgsRows {
   // Per manifold slot, in sweep order: solver bodies a, b (copies remapped) and the first contact slot
   // (slots+1 rows; the last holds only the end).
   Kokkos::View<std::int64_t* [3]> manifold{"solver.pgs.manifold", 1};
-  Kokkos::View<double* [2]> change_scale_Ns{"solver.pgs.change_scale_Ns", 0};   // largest |dp|, largest p_n
+  // Largest |dp|, largest p_n, and the sum of dp^2 over the slot's impulses (NNCG's |r|^2, nncg_step.hpp).
+  Kokkos::View<double* [3]> change_scale_Ns { "solver.pgs.change_scale_Ns", 0 };
   // Per contact slot.
   Buffer<std::int64_t> contact{"solver.pgs.contact", 0};                       // its row in ContactBuffers
   Kokkos::View<double* [PgsRow::kWidth]> row{"solver.pgs.row", 0};              // PgsRow columns
@@ -72,7 +73,7 @@ void storePgsImpulses(const PgsRows& rows, ContactBuffers& contacts);
 // this step (the disk for Isotropic, each tangent on its own for Pyramid).
 struct PgsVelocityKernel {
   Kokkos::View<std::int64_t* [3]> manifold;
-  Kokkos::View<double* [2]> change_scale;
+  Kokkos::View<double* [3]> change_scale;
   Kokkos::View<double* [PgsRow::kWidth]> row;
   Kokkos::View<double* [3]> impulse;
   Vec3Buffer v, w;
@@ -103,7 +104,7 @@ struct PgsVelocityKernel {
     auto vrel = [&](const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) -> Eigen::Vector3d {
       return (vb + wb.cross(r_b)) - (va + wa.cross(r_a));
     };
-    double dmax = 0, pmax = 0;
+    double dmax = 0, pmax = 0, step_squared = 0;
     const std::int64_t begin = manifold(m, 2), end = manifold(m + 1, 2);
     // LayoutRight: the columns of one slot are contiguous.
     for (std::int64_t i = begin; i < end; ++i) {
@@ -116,6 +117,7 @@ struct PgsVelocityKernel {
       p_i[0] = p;
       dmax = std::max(dmax, std::abs(p - old));
       pmax = std::max(pmax, p);
+      step_squared += (p - old) * (p - old);
       apply(r, 0, u, p - old);
     }
     for (std::int64_t i = begin; i < end; ++i) {
@@ -142,6 +144,7 @@ struct PgsVelocityKernel {
         vb += imb * p;
         wb += d1 * at(r, R::kKb + 3) + d2 * at(r, R::kKb + 6);
         dmax = std::max(dmax, std::sqrt(d1 * d1 + d2 * d2));   // |dp_t|: impulses far below overflow
+        step_squared += d1 * d1 + d2 * d2;
       } else {
         // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
         q1 = o1 - r[R::kAxisMass] * v1;
@@ -152,6 +155,7 @@ struct PgsVelocityKernel {
         q2 = std::min(std::max(q2, -radius), radius);
         apply(r, 6, u2, q2 - o2);
         dmax = std::max(dmax, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
+        step_squared += (q1 - o1) * (q1 - o1) + (q2 - o2) * (q2 - o2);
       }
       p_i[1] = q1;
       p_i[2] = q2;
@@ -166,6 +170,7 @@ struct PgsVelocityKernel {
     }
     change_scale(m, 0) = dmax;
     change_scale(m, 1) = pmax;
+    change_scale(m, 2) = step_squared;
   }
 };
 

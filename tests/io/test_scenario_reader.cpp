@@ -384,5 +384,7 @@ TEST_CASE("<solver_iterations> is the paper's fixed count: error control off, ex
                            {}),
              Contains("solver_iterations") && Contains("solver_tolerance"));
   CHECK_THAT(scenarioError("<scenario><simulation><solver>gauss</solver></simulation></scenario>", {}),
-             Contains("/scenario/simulation/solver") && Contains("pgs") && Contains("apgd"));
+             Contains("/scenario/simulation/solver") && Contains("pgs") && Contains("apgd") && Contains("nncg"));
+  CHECK(readScenarioText("<scenario><simulation><solver>nncg</solver></simulation></scenario>", "nncg.xml", ".")
+            .simulation.solver == SimulationSettings::Solver::Nncg);
 }

@@ -20,10 +20,17 @@ SolverSettings defaults(SimulationSettings::Solver method, double reference_spee
   SimulationSettings sim;
   sim.solver = method;
   SolverSettings s = solverSettingsFrom(sim, reference_speed_mps);
-  // APGD's error estimate follows a momentum method whose residual is not monotone; at equal accuracy it
-  // needs a tolerance 10 times tighter than PGS (measured with these oracles, docs/solver.md).
-  if (method == SimulationSettings::Solver::Apgd) s.tolerance *= 0.1;
+  // APGD's and NNCG's error estimates follow accelerated iterations whose changes are not monotone; at equal
+  // accuracy they need a tolerance 10 times tighter than PGS (measured with these oracles, docs/solver.md).
+  if (method != SimulationSettings::Solver::Pgs) s.tolerance *= 0.1;
   return s;
+}
+
+constexpr SimulationSettings::Solver kMethods[] = {SimulationSettings::Solver::Pgs, SimulationSettings::Solver::Apgd,
+                                                   SimulationSettings::Solver::Nncg};
+
+const char* methodName(SimulationSettings::Solver m) {
+  return m == SimulationSettings::Solver::Pgs ? "pgs" : m == SimulationSettings::Solver::Apgd ? "apgd" : "nncg";
 }
 
 // A contact between floes/bodies a and b at `point` with normal n from a to b, touching (depth 0).
@@ -46,6 +53,7 @@ ContactSpec touching(BodyHandle a, BodyHandle b, const Eigen::Vector3d& point, c
 struct ChainResult {
   double worst_relative_error = 0;   // max over steps of |R_wall / F - 1|
   int steps_capped = 0;
+  long iterations = 0;  // summed over the steps
 };
 
 ChainResult runChain(const SolverSettings& settings, int steps) {
@@ -74,6 +82,7 @@ ChainResult runChain(const SolverSettings& settings, int steps) {
     setContacts(contacts, specs);
     const SolverStats stats = solver.solveVelocities(w, contacts, joints, settings, dt);
     r.steps_capped += !stats.converged;
+    r.iterations += stats.iterations;
     const double wall_N = contacts.impulse_normal_Ns(n - 1) / dt;
     r.worst_relative_error = std::max(r.worst_relative_error, std::abs(wall_N / force_N - 1));
     integratePositions(w, dt);
@@ -154,13 +163,20 @@ TEST_CASE("a chain of 20 floes pushed against a wall: the wall holds the force w
           "[solver][convergence]") {
   // Reference speed: the first floe's speed gain in one step would be 0.05 m/s; the scene's speed scale is
   // taken as a drift of 0.5 m/s, as in dp_fullscale.
-  for (auto method : {SimulationSettings::Solver::Pgs, SimulationSettings::Solver::Apgd}) {
+  long pgs_iterations = 0, nncg_iterations = 0;
+  for (auto method : kMethods) {
     const ChainResult r = runChain(defaults(method, 0.5), 60);
-    INFO("solver " << (method == SimulationSettings::Solver::Pgs ? "pgs" : "apgd") << " worst error "
-                   << r.worst_relative_error << " capped steps " << r.steps_capped);
+    INFO("solver " << methodName(method) << " worst error " << r.worst_relative_error << " capped steps "
+                   << r.steps_capped << " iterations " << r.iterations);
     CHECK(r.worst_relative_error < 0.01);
     CHECK(r.steps_capped == 0);
+    if (method == SimulationSettings::Solver::Pgs) pgs_iterations = r.iterations;
+    if (method == SimulationSettings::Solver::Nncg) nncg_iterations = r.iterations;
   }
+  // The conjugate step carries the load along the chain faster than the colour sweeps alone (measured: 376
+  // against 1131 iterations over the 60 steps, at a smaller error, 0.28 % against 0.48 %).
+  INFO("iterations: pgs " << pgs_iterations << ", nncg " << nncg_iterations);
+  CHECK(2 * nncg_iterations < pgs_iterations);
   // The paper's count makes the chain a spring: the wall load swings between 0 and 1.85 F (measured).
   const ChainResult fixed = runChain(SolverSettings::fixedIterations(10), 60);
   INFO("fixed 10 iterations: worst error " << fixed.worst_relative_error);
@@ -168,8 +184,8 @@ TEST_CASE("a chain of 20 floes pushed against a wall: the wall holds the force w
 }
 
 TEST_CASE("a box on an incline at 0.99 of the static friction limit sticks", "[solver][convergence][friction]") {
-  for (auto method : {SimulationSettings::Solver::Pgs, SimulationSettings::Solver::Apgd}) {
-    INFO("solver " << (method == SimulationSettings::Solver::Pgs ? "pgs" : "apgd"));
+  for (auto method : kMethods) {
+    INFO("solver " << methodName(method));
     CHECK(inclineSlip(defaults(method, 0.1), 2.0) < 1e-4);
   }
   CHECK(inclineSlip(SolverSettings::fixedIterations(1), 2.0) > 1e-3);
@@ -177,9 +193,9 @@ TEST_CASE("a box on an incline at 0.99 of the static friction limit sticks", "[s
 
 TEST_CASE("a pile of 10 floes under a hull: the hull holds buoyancy minus weight within 1 % in every step",
           "[solver][convergence]") {
-  for (auto method : {SimulationSettings::Solver::Pgs, SimulationSettings::Solver::Apgd}) {
+  for (auto method : kMethods) {
     const double e = pileRelativeError(defaults(method, 0.5), 20);
-    INFO("solver " << (method == SimulationSettings::Solver::Pgs ? "pgs" : "apgd") << " worst error " << e);
+    INFO("solver " << methodName(method) << " worst error " << e);
     CHECK(e < 0.01);
   }
   const double fixed = pileRelativeError(SolverSettings::fixedIterations(10), 20);
