@@ -86,6 +86,12 @@ Eigen::Vector3d accumulateHullNormal(const std::vector<Eigen::Vector2d>& part, c
   return n_ice;
 }
 
+}  // namespace
+
+// Named, not file-local: CrushingConstraint::Group holds these, and a class with members of a file-local type
+// is flagged (-Wsubobject-linkage) once the unity build includes this file into a batch.
+namespace crushing_detail {
+
 // A clipped part: its points in a flat buffer, its area terms and the patch (lowest part index) it joins.
 struct Part {
   std::uint32_t begin = 0, count = 0, group = 0;
@@ -93,6 +99,24 @@ struct Part {
   Eigen::Vector2d moment_m3 = Eigen::Vector2d::Zero();   // area * centroid
   Eigen::Vector3d n_ice = Eigen::Vector3d::Zero();
 };
+
+struct Aabb2 {
+  Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};
+  void add(const Eigen::Vector2d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  bool overlaps(const Aabb2& o) const {
+    return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
+  }
+};
+
+}  // namespace crushing_detail
+
+namespace {
+
+using crushing_detail::Aabb2;
+using crushing_detail::Part;
 
 // True when two parts share a piece of boundary of positive length (adjacent convex pieces of one ice body:
 // the parts meet along the pieces' common edge, running it in opposite directions).
@@ -117,17 +141,6 @@ bool partsTouch(const std::vector<Eigen::Vector2d>& pts, const Part& A, const Pa
   }
   return false;
 }
-
-struct Aabb2 {
-  Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};
-  void add(const Eigen::Vector2d& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  bool overlaps(const Aabb2& o) const {
-    return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
-  }
-};
 
 }  // namespace
 
