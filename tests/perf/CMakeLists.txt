@@ -16,3 +16,6 @@ endif()
 # The benchmark driver runs a field from a floe file and gets the generated field's state hash.
 add_test(NAME perf.bench_floe_file COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_floe_file.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(perf.bench_floe_file PROPERTIES LABELS perf TIMEOUT 300)
+# The jammed benchmark prepares a jam at a fixed count and times it at the scene's solver (perf/RESULTS.md 12.2).
+add_test(NAME perf.jammed_prepare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jammed_prepare.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(perf.jammed_prepare PROPERTIES LABELS perf TIMEOUT 300)
