@@ -19,3 +19,10 @@ set_tests_properties(perf.bench_floe_file PROPERTIES LABELS perf TIMEOUT 300)
 # The jammed benchmark prepares a jam at a fixed count and times it at the scene's solver (perf/RESULTS.md 12.2).
 add_test(NAME perf.jammed_prepare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jammed_prepare.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(perf.jammed_prepare PROPERTIES LABELS perf TIMEOUT 300)
+# The frozen-state convergence tool (docs/solver.md "Frozen states"): every step it restarts at the
+# trajectory's own tolerance must give the trajectory's next state bit for bit (its exit status says so).
+add_test(NAME perf.frozen_state_restart
+         COMMAND ${PROJECT_BINARY_DIR}/perf/frozen_state_convergence default --seeds 1 --steps 400 --every 40
+                 --t-min 1 --tolerances 0.006,0.003)
+set_tests_properties(perf.frozen_state_restart PROPERTIES LABELS perf TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "restart_check restarts=[1-9][0-9]* mismatches=0")
