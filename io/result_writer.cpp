@@ -647,6 +647,7 @@ void ResultWriter::writeSummary(const RunSummary& r) {
                  r.steps > 0 ? static_cast<double>(r.solver_capped_steps) / static_cast<double>(r.steps) : 0.0);
   h.setAttribute("/summary", "solver_reference_speed_mps", r.solver_reference_speed_mps);
   h.setAttribute("/summary", "solver_tolerance", r.solver_tolerance);
+  h.setAttribute("/summary", "solver_hull_tolerance", r.solver_hull_tolerance);
   h.setAttribute("/summary", "solver_max_iterations", r.solver_max_iterations);
   h.setAttribute("/summary", "end_time", utcNow());
   flush();

@@ -90,6 +90,7 @@ struct RunSummary {
   std::int64_t solver_capped_steps = 0;
   double solver_reference_speed_mps = 0;
   double solver_tolerance = 0;
+  double solver_hull_tolerance = 0;   // 0: the hull-load criterion was off
   std::int64_t solver_max_iterations = 0;
 };
 

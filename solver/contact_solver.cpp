@@ -15,6 +15,7 @@ SolverSettings solverSettingsFrom(const SimulationSettings& simulation, double r
   SolverSettings s;
   s.method = simulation.solver;
   s.tolerance = simulation.solver_tolerance;
+  s.hull_tolerance = simulation.solver_hull_tolerance;
   s.max_iterations = simulation.solver_max_iterations;
   s.reference_speed_mps = reference_speed_mps;
   s.split_iterations = simulation.split_impulse_iterations;
@@ -46,6 +47,8 @@ void ContactSolver::prepare(World& world, ContactBuffers& contacts, const std::v
   buildManifolds(contacts, rows_);
   const std::int64_t nm = rows_.manifolds;
   vessel_index_ = world.vessel >= 0 ? bodies_.indexOf(rigidHandle(static_cast<std::size_t>(world.vessel))) : -1;
+  has_vessel_ = world.vessel >= 0;
+  if (has_vessel_) vessel_handle_ = rigidHandle(static_cast<std::size_t>(world.vessel));
   // Only a dynamic vessel needs either treatment: a kinematic one takes no impulses and so does not count.
   const bool vessel_dynamic = vessel_index_ >= 0 && bodies_.dynamic(vessel_index_);
   // APGD treats every row alike (no colours), so it never needs the vessel's copies.
@@ -225,7 +228,22 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
   const PgsVelocityKernel iterate(pgs_rows_, bodies_, pyramid);
   const auto change_scale = pgs_rows_.change_scale_Ns;
   const std::int64_t slots = pgs_rows_.slots;
-  ConvergenceMonitor monitor;
+  hull_slots_.clear();
+  if (has_vessel_ && settings.hull_tolerance > 0)
+    for (std::int64_t s = 0; s < slots; ++s) {
+      const std::int64_t first = rows_.manifold_offset(slot_manifold_(s));
+      if (contacts.body_a(first) == vessel_handle_ || contacts.body_b(first) == vessel_handle_) hull_slots_.push_back(s);
+    }
+  // The hull-load criterion (<solver_hull_tolerance>, docs/solver.md "Frozen states"): the error of the
+  // hull's summed impulse relative to that sum. The field criterion above is relative to the step's largest
+  // impulse, which may be far from the hull; the reported load is then converged only to tolerance x that
+  // impulse, 10 % low on average in the default scenario at 0.003 (measured from frozen states).
+  const bool hull_criterion = controlled && settings.hull_tolerance > 0 && !hull_slots_.empty();
+  hull_previous_.clear();
+  for (std::int64_t s : hull_slots_)
+    for (std::int64_t i = pgs_rows_.manifold(s, 2); i < pgs_rows_.manifold(s + 1, 2); ++i)
+      for (int c = 0; c < 3; ++c) hull_previous_.push_back(pgs_rows_.impulse_Ns(i, c));
+  ConvergenceMonitor monitor, hull_monitor;
   double previous_step_squared = 0;
   stats.converged = !controlled;
   for (int it = 0; it < settings.max_iterations; ++it) {
@@ -255,8 +273,25 @@ void ContactSolver::iteratePgs(ContactBuffers& contacts, const SolverSettings& s
         },
         [](const Sums& p, const Sums& q) { return Sums(maxOf(p.x(), q.x()), maxOf(p.y(), q.y()), p.z() + q.z()); });
     stats.last_change_Ns = maxOf(joint_change, r.x());
-    const bool done = monitor.converged(stats.last_change_Ns, maxOf(joint_scale, r.y()), settings.tolerance);
+    bool done = monitor.converged(stats.last_change_Ns, maxOf(joint_scale, r.y()), settings.tolerance);
     stats.error_estimate = monitor.relativeError();
+    if (hull_criterion) {
+      // Summed |dp| of this iteration and summed p_n over the hull's contacts (few: a serial loop in slot
+      // order, against the impulses the last iteration left).
+      double hull_change = 0, hull_scale = 0;
+      std::size_t k = 0;
+      for (std::int64_t s : hull_slots_)
+        for (std::int64_t i = pgs_rows_.manifold(s, 2); i < pgs_rows_.manifold(s + 1, 2); ++i, k += 3) {
+          const double pn = pgs_rows_.impulse_Ns(i, 0), p1 = pgs_rows_.impulse_Ns(i, 1), p2 = pgs_rows_.impulse_Ns(i, 2);
+          hull_change += std::abs(pn - hull_previous_[k]) + std::hypot(p1 - hull_previous_[k + 1], p2 - hull_previous_[k + 2]);
+          hull_scale += pn;
+          hull_previous_[k] = pn;
+          hull_previous_[k + 1] = p1;
+          hull_previous_[k + 2] = p2;
+        }
+      done = hull_monitor.converged(hull_change, hull_scale, settings.hull_tolerance) && done;
+      stats.error_estimate = maxOf(stats.error_estimate, hull_monitor.relativeError());
+    }
     if (controlled && done) {
       stats.converged = true;
       break;

@@ -49,6 +49,9 @@ struct SolverSettings {
   // relative to the step's largest impulse, is at most `tolerance` (solver/detail/convergence_monitor.hpp),
   // but at most max_iterations times; tolerance 0 runs exactly max_iterations (the paper's fixed count).
   double tolerance = 3e-3;             // dimensionless (the <simulation> default, docs/solver.md)
+  // Second criterion, on the hull's rows only (0: off): the estimated error of the hull's summed impulse is
+  // at most this fraction of its summed normal impulse (docs/solver.md "Frozen states").
+  double hull_tolerance = 0;
   int max_iterations = 2000;
   double reference_speed_mps = 1.0;    // the scene's speed scale: residuals are reported relative to it
   double warm_start_factor = 1.0;      // scale of the previous step's impulses (0: cold start)
@@ -147,6 +150,10 @@ class ContactSolver {
   Buffer<std::int64_t> slot_manifold_;
   std::int64_t vessel_index_ = -1;      // solver index of the vessel, -1 without one
   std::vector<std::int64_t> vessel_manifolds_;   // manifolds touching the dynamic vessel, ascending
+  BodyHandle vessel_handle_ = 0;                 // the vessel (when the world has one: has_vessel_)
+  bool has_vessel_ = false;
+  std::vector<std::int64_t> hull_slots_;         // PGS slots of the hull's manifolds (with hull_tolerance)
+  std::vector<double> hull_previous_;            // their contacts' impulses after the previous iteration
   std::vector<BodyHandle> joint_bodies_;         // both bodies of every joint, for the active set
   // Set by solveVelocities, consumed by correctPositions: the rows belong to these contacts.
   const ContactBuffers* prepared_for_ = nullptr;

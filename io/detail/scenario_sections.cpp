@@ -101,6 +101,7 @@ void readSimulationSection(XmlElement& e, SimulationSettings& s) {
   using S = SimulationSettings::Solver;
   e.word("solver", s.solver, {{"pgs", S::Pgs}, {"apgd", S::Apgd}, {"nncg", S::Nncg}});
   const bool has_tolerance = e.number("solver_tolerance", s.solver_tolerance, closed(0, 1));
+  e.number("solver_hull_tolerance", s.solver_hull_tolerance, closed(0, 1));
   e.integer("solver_max_iterations", s.solver_max_iterations, closed(1, 100000));
   int fixed_iterations = 0;
   if (e.integer("solver_iterations", fixed_iterations, closed(1, 100000))) {

@@ -115,6 +115,7 @@ void Simulation::finish() {
     sum.solver_capped_steps = solver_capped_steps_;
     sum.solver_reference_speed_mps = s.solver_settings.reference_speed_mps;
     sum.solver_tolerance = s.solver_settings.tolerance;
+    sum.solver_hull_tolerance = s.solver_settings.hull_tolerance;
     sum.solver_max_iterations = s.solver_settings.max_iterations;
     if (s.world.step < steps_total_) sum.status = "aborted at step " + std::to_string(s.world.step);
     s.writer->writeSummary(sum);

@@ -34,9 +34,7 @@ void buildPgsRows(const Colouring& colouring, const Buffer<std::int64_t>& slot_m
     manifold(s, 0) = rows.body_a(m);
     manifold(s, 1) = rows.body_b(m);
     manifold(s, 2) = total;
-    out.change_scale_Ns(s, 0) = 0;
-    out.change_scale_Ns(s, 1) = 0;
-    out.change_scale_Ns(s, 2) = 0;
+    for (int c = 0; c < 3; ++c) out.change_scale_Ns(s, c) = 0;
     total += off(m + 1) - off(m);
   }
   manifold(slots, 0) = manifold(slots, 1) = -1;

@@ -47,7 +47,7 @@ struct PgsRows {
   // (slots+1 rows; the last holds only the end).
   Kokkos::View<std::int64_t* [3]> manifold{"solver.pgs.manifold", 1};
   // Largest |dp|, largest p_n, and the sum of dp^2 over the slot's impulses (NNCG's |r|^2, nncg_step.hpp).
-  Kokkos::View<double* [3]> change_scale_Ns { "solver.pgs.change_scale_Ns", 0 };
+  Kokkos::View<double* [3]> change_scale_Ns{"solver.pgs.change_scale_Ns", 0};
   // Per contact slot.
   Buffer<std::int64_t> contact{"solver.pgs.contact", 0};                       // its row in ContactBuffers
   Kokkos::View<double* [PgsRow::kWidth]> row{"solver.pgs.row", 0};              // PgsRow columns

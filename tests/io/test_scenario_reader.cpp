@@ -59,6 +59,7 @@ TEST_CASE("every element of the full example lands in its Scenario field", "[io]
   CHECK(sim.steps == 4000);   // duration 20 s / 0.005 s
   CHECK(sim.solver == SimulationSettings::Solver::Apgd);
   CHECK(sim.solver_tolerance == 1e-3);
+  CHECK(sim.solver_hull_tolerance == 0.02);
   CHECK(sim.solver_max_iterations == 250);
   CHECK(sim.solver_reference_speed_mps == 0.4);
   CHECK(sim.split_impulse_iterations == 12);

@@ -91,6 +91,55 @@ ChainResult runChain(const SolverSettings& settings, int steps) {
   return r;
 }
 
+// ---- The chain against the hull while the field's largest impulse is elsewhere ----
+// The chain above, with its wall as the world's vessel (the hull), and far from it two heavy floes driven
+// head-on into each other every step: their contact carries an impulse ~2000 times the chain's, and the
+// field criterion (relative to the largest impulse) then stops while the load has not crossed the chain.
+// Oracle: statics, the hull holds F. The hull criterion (<solver_hull_tolerance>) must hold it (measured over
+// steps 40-79: worst error 85 % with the field criterion alone, 0.04 % with the hull criterion at the same
+// tolerance; the impact carries 1 920 times the chain's impulse).
+// A criterion on the hull's rows sees a load only once it reaches the hull: the chain starts cold, and both
+// settings let the first steps pass before the load has crossed it (the hull's impulse is still 0, and a
+// row that did not change is converged). The check is on the steps after the chain carries its load.
+double chainAgainstHullWithImpactError(const SolverSettings& settings, int steps, int loaded_from,
+                                       double& impact_ratio) {
+  const int n = 20;
+  const double size_m = 10, h_m = 1, dt = 0.05;
+  World w = makeGroundWorld(Eigen::Vector3d::Zero());   // rigid 0: the wall, here the vessel
+  w.vessel = 0;
+  for (auto& c : w.contact) c = ContactProperties{0.0, 0.0, 0.0};
+  for (int k = 0; k < n; ++k) addBoxFloe(w, {size_m * k, 0, 0}, size_m, size_m, h_m);
+  const std::int64_t left = addBoxFloe(w, {0, 500, 0}, 40, 40, 3), right = addBoxFloe(w, {40, 500, 0}, 40, 40, 3);
+  const double mass_kg = 1.0 / w.floes.inv_mass_perkg(0);
+  const double force_N = mass_kg * 1.0;
+  ContactBuffers contacts;
+  ContactSolver solver;
+  std::vector<PrismaticJoint> joints;
+  double worst = 0;
+  for (int step = 0; step < steps; ++step) {
+    w.floes.velocity_mps(0, 0) += dt * force_N / mass_kg;
+    w.floes.velocity_mps(left, 0) = 2.0;   // the impact, renewed every step
+    w.floes.velocity_mps(right, 0) = -2.0;
+    std::vector<ContactSpec> specs;
+    for (int k = 0; k + 1 < n; ++k) {
+      const double x = load3(w.floes.position_m, k).x() + 0.5 * size_m;
+      specs.push_back(touching(floeHandle(k), floeHandle(k + 1), {x, 0, 0}, Eigen::Vector3d::UnitX(),
+                               ContactPair::IceIce, static_cast<std::uint32_t>(k)));
+    }
+    specs.push_back(touching(floeHandle(n - 1), rigidHandle(0), {size_m * (n - 1) + 0.5 * size_m, 0, 0},
+                             Eigen::Vector3d::UnitX(), ContactPair::IceStructure, 1000));
+    specs.push_back(touching(floeHandle(left), floeHandle(right), {20, 500, 0}, Eigen::Vector3d::UnitX(),
+                             ContactPair::IceIce, 2000));
+    setContacts(contacts, specs);
+    solver.solveVelocities(w, contacts, joints, settings, dt);
+    if (step == 0) impact_ratio = contacts.impulse_normal_Ns(n) / (force_N * dt);
+    if (step >= loaded_from) worst = std::max(worst, std::abs(contacts.impulse_normal_Ns(n - 1) / dt / force_N - 1));
+    integratePositions(w, dt);
+    solver.correctPositions(w, contacts, settings, dt);
+  }
+  return worst;
+}
+
 // ---- Incline at the friction limit: tan(theta) = 0.99 mu_s. Oracle: Coulomb, the box sticks. ----
 double inclineSlip(const SolverSettings& base, double duration_s) {
   SolverSettings settings = base;
@@ -181,6 +230,22 @@ TEST_CASE("a chain of 20 floes pushed against a wall: the wall holds the force w
   const ChainResult fixed = runChain(SolverSettings::fixedIterations(10), 60);
   INFO("fixed 10 iterations: worst error " << fixed.worst_relative_error);
   CHECK(fixed.worst_relative_error > 0.5);
+}
+
+TEST_CASE("the hull criterion converges the hull's load where the field's largest impulse is elsewhere",
+          "[solver][convergence][hull]") {
+  SolverSettings field_only = defaults(SimulationSettings::Solver::Pgs, 0.5);
+  SolverSettings with_hull = field_only;
+  with_hull.hull_tolerance = field_only.tolerance;
+  double impact_ratio = 0;
+  const double without = chainAgainstHullWithImpactError(field_only, 80, 40, impact_ratio);
+  const double with = chainAgainstHullWithImpactError(with_hull, 80, 40, impact_ratio);
+  INFO("worst hull-load error over steps 40-79: field criterion alone " << without << ", with the hull criterion "
+                                                                        << with << "; impact / chain impulse "
+                                                                        << impact_ratio);
+  CHECK(impact_ratio > 100);   // the field's largest impulse is the impact's
+  CHECK(without > 0.05);
+  CHECK(with < 0.01);
 }
 
 TEST_CASE("a box on an incline at 0.99 of the static friction limit sticks", "[solver][convergence][friction]") {

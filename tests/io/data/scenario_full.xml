@@ -9,6 +9,7 @@
     <duration_s>20</duration_s>
     <solver>apgd</solver>
     <solver_tolerance>1e-3</solver_tolerance>
+    <solver_hull_tolerance>0.02</solver_hull_tolerance>
     <solver_max_iterations>250</solver_max_iterations>
     <solver_reference_speed_mps>0.4</solver_reference_speed_mps>
     <split_impulse_iterations>12</split_impulse_iterations>
