@@ -179,13 +179,17 @@ inline constexpr Index kColourBlock = 32;
 // One sweep of `kernel(slot)`: each colour's slot range in parallel, in colour order, then the sequential
 // slots in order (the schedule of contact_solver.hpp; a colour's manifolds share no counting body, so the
 // blocks may run in any order and on any thread with the same result).
+// The colour bounds are launch parameters read on the host; the block body holds the kernel (Views) by value,
+// as a device launch copies it. Those copies, one per colour and iteration, skip the Views' reference counts
+// (as ContactSolver::sweep's do): the kernel outlives the sweep and nothing is allocated here.
 template <class Kernel>
 void sweepPgsRows(const PgsRows& rows, const Kernel& kernel) {
+  const detail::ViewTrackingOff no_tracking;
   const std::int64_t colours = rows.colours();
   for (std::int64_t c = 0; c < colours; ++c) {
     const std::int64_t begin = rows.colour_begin[static_cast<std::size_t>(c)];
     const std::int64_t count = rows.colour_begin[static_cast<std::size_t>(c) + 1] - begin;
-    parallelForBlocks("icetank::solver::colour", count, kColourBlock, [&](Index b, Index e) {
+    parallelForBlocks("icetank::solver::colour", count, kColourBlock, [=](Index b, Index e) {
       for (Index k = b; k < e; ++k) kernel(begin + k);
     });
   }
