@@ -1,5 +1,6 @@
 #include "solver/detail/solver_bodies.hpp"
 
+#include "kernels/atomic.hpp"
 #include "kernels/parallel.hpp"
 
 namespace icetank::solver_detail {
@@ -52,22 +53,23 @@ void SolverBodies::gather(const World& world, const ContactBuffers& contacts,
   parallelFor("icetank::solver::active_mark", contacts.size(), [=](Index r) {
     // Every writer stores the same value; relaxed atomic stores keep that race well defined.
     for (const BodyHandle h : {ca(r), cb(r)})
-      if (!isRigid(h)) __atomic_store_n(&slot(static_cast<std::int64_t>(h)), 1, __ATOMIC_RELAXED);
+      if (!isRigid(h)) atomicStoreRelaxed(&slot(static_cast<std::int64_t>(h)), std::int32_t{1});
   });
   for (const BodyHandle h : joint_bodies)
     if (!isRigid(h)) slot(static_cast<std::int64_t>(h)) = 1;
   constexpr Index kBlock = 4096;
   const Index n_blocks = (n_floes + kBlock - 1) / kBlock;
-  block_offset_.assign(static_cast<std::size_t>(n_blocks) + 1, 0);
-  std::int64_t* const block_offset = block_offset_.data();
+  growTo(block_offset_, n_blocks + 1);
+  const auto block_offset = block_offset_;
+  block_offset(0) = 0;
   parallelForBlocks("icetank::solver::active_count", n_floes, kBlock, [=](Index b, Index e) {
     std::int64_t c = 0;
     for (Index i = b; i < e; ++i) c += slot(i);
-    block_offset[b / kBlock + 1] = c;
+    block_offset(b / kBlock + 1) = c;
   });
-  for (Index k = 0; k < n_blocks; ++k) block_offset[k + 1] += block_offset[k];
+  for (Index k = 0; k < n_blocks; ++k) block_offset(k + 1) += block_offset(k);
 
-  floes = block_offset[n_blocks];
+  floes = block_offset(n_blocks);
   rigid = static_cast<std::int64_t>(world.bodies.size());
   copies = 0;
   const std::int64_t n = floes + rigid;
@@ -75,7 +77,7 @@ void SolverBodies::gather(const World& world, const ContactBuffers& contacts,
   growTo(floe_index, floes);
   const auto index = floe_index;
   parallelForBlocks("icetank::solver::active_fill", n_floes, kBlock, [=](Index b, Index e) {
-    std::int64_t k = block_offset[b / kBlock];
+    std::int64_t k = block_offset(b / kBlock);
     for (Index i = b; i < e; ++i)
       if (slot(i)) {
         index(k) = static_cast<std::uint32_t>(i);

@@ -65,7 +65,9 @@ struct SolverBodies {
   void scatterVelocities(World& world) const;
 
  private:
-  std::vector<std::int64_t> block_offset_;   // active-floe compaction: first k of each block of floes
+  // Active-floe compaction: first k of each block of floes (+1 total); a View, so the count and fill bodies
+  // hold it by value. Grown geometrically, so a settled field does not reallocate.
+  Buffer<std::int64_t> block_offset_{"solver.active.block_offset", 0};
 };
 
 // y = S a for a symmetric matrix stored as (xx, yy, zz, xy, xz, yz) in row i of S.
