@@ -41,7 +41,7 @@ HullRegions HullRegions::fromWaterline(const HullSlicer& slicer, const RigidBody
 namespace {
 enum LoadPart { kSheet = 0, kPieces, kSubmerged, kLimited, kBow, kShoulder, kSide, kBottom, kParts };
 using Parts = std::array<Eigen::Vector3d, kParts>;
-Parts zeroParts() {
+ICETANK_KERNEL Parts zeroParts() {
   Parts p;
   for (Eigen::Vector3d& v : p) v.setZero();
   return p;
@@ -56,7 +56,12 @@ HullLoadSplit splitHullLoad(const World& world, const ContactBuffers& contacts, 
   const BodyHandle vh = rigidHandle(static_cast<std::size_t>(world.vessel));
   const Eigen::Vector3d com_m = vessel.position_m;
   const Eigen::Quaterniond to_body = vessel.orientation.conjugate();
-  const World* w = &world;
+  // Per rigid body: 1 for a level-ice sheet, so that the body reads a View, not World::bodies (host structs).
+  const auto n_bodies = static_cast<std::int64_t>(world.bodies.size());
+  const Buffer<std::uint8_t> is_sheet(
+      Kokkos::view_alloc("icetank::hull_load_split::is_sheet", Kokkos::WithoutInitializing), n_bodies);
+  for (std::int64_t j = 0; j < n_bodies; ++j)
+    is_sheet(j) = world.bodies[static_cast<std::size_t>(j)].role == BodyRole::LevelIce ? 1 : 0;
   const auto ba = contacts.body_a, bb = contacts.body_b;
   const auto pa = contacts.point_a_m, pb = contacts.point_b_m;
   const auto n = contacts.normal, t1 = contacts.tangent1, t2 = contacts.tangent2;
@@ -79,7 +84,7 @@ HullLoadSplit splitHullLoad(const World& world, const ContactBuffers& contacts, 
           if (!isRigid(other)) {
             const double h_m = thickness(static_cast<Index>(handleIndex(other)));
             s[point_m.z() < -h_m ? kSubmerged : kPieces] += f;
-          } else if (w->bodies[handleIndex(other)].role == BodyRole::LevelIce) {
+          } else if (is_sheet(static_cast<Index>(handleIndex(other)))) {
             s[kSheet] += f;
           }
           if (std::isfinite(limit(i)) && pn(i) >= limit(i) * (1 - 1e-9)) s[kLimited] += f;
