@@ -20,6 +20,15 @@ constexpr Index kFloesPerChunk = 1024;
 constexpr std::int64_t kPairSlotSlack = 64;
 constexpr std::int64_t kFirstPairsPerFloe = 4;
 
+// Grows a pair View on the host between launches to at least n (geometric: a settled field does not
+// reallocate); contents are not kept (each call rewrites them).
+void growPairs(Buffer<BodyPair>& v, std::int64_t n, const char* label) {
+  if (static_cast<std::int64_t>(v.extent(0)) >= n) return;
+  v = Buffer<BodyPair>();  // free first
+  v = Buffer<BodyPair>(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing),
+                       static_cast<std::size_t>(n + n / 4 + 64));
+}
+
 struct Bounds2 {
   double min_x = 1e300, min_y = 1e300, max_x = -1e300, max_y = -1e300;
 };
@@ -332,7 +341,7 @@ BroadPhase::CellEntry BroadPhase::makeEntry(std::uint64_t cell, std::int64_t i, 
   return e;
 }
 
-void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
+std::int64_t BroadPhase::floeFloePairs(const World& world) {
   const Index n = world.floes.size();
   const Index n_chunks = (n + kFloesPerChunk - 1) / kFloesPerChunk;
   // Count -> scan -> fill in one pass of grid queries: every chunk writes its pairs into its own fixed-size
@@ -408,13 +417,14 @@ void BroadPhase::floeFloePairs(const World& world, std::vector<BodyPair>& out) {
   }
 
   const std::int64_t total = exclusiveScanInPlace(counts.data(), n_chunks);
-  out.resize(static_cast<std::size_t>(total));
-  BodyPair* const dst = out.data();
+  growPairs(main_, total, "icetank::broad_phase::pairs");
+  const Buffer<BodyPair> dst = main_;
   const PairSlots slots = chunk_slots_;
   parallelFor("icetank::broad_phase::gather", n_chunks, [=](Index c) {
     const std::int64_t offset = counts(c), count = counts(c + 1) - offset;
-    for (std::int64_t k = 0; k < count; ++k) dst[offset + k] = slots(c, k);
+    for (std::int64_t k = 0; k < count; ++k) dst(offset + k) = slots(c, k);
   });
+  return total;
 }
 
 void BroadPhase::largeBodyPairs(const World& world) {
@@ -472,30 +482,33 @@ void BroadPhase::largeBodyPairs(const World& world) {
   extra_.erase(std::unique(extra_.begin(), extra_.end()), extra_.end());
 }
 
-void BroadPhase::findPairs(const World& world, std::vector<BodyPair>& pairs) {
+PairView BroadPhase::findPairs(const World& world) {
   n_floes_ = world.floes.size();
   chooseGrid(world);
   buildCells(world);
   largeBodyPairs(world);
-  if (extra_.empty()) {
-    floeFloePairs(world, pairs);
-    return;
-  }
-  floeFloePairs(world, main_);
-  pairs.resize(main_.size() + extra_.size());
-  std::merge(main_.begin(), main_.end(), extra_.begin(), extra_.end(), pairs.begin());
+  const std::int64_t n_main = floeFloePairs(world);
+  if (extra_.empty()) return PairView(main_.data(), static_cast<std::size_t>(n_main));
+  const std::int64_t n = n_main + static_cast<std::int64_t>(extra_.size());
+  growPairs(merged_, n, "icetank::broad_phase::merged");
+  std::merge(main_.data(), main_.data() + n_main, extra_.begin(), extra_.end(), merged_.data());
+  return PairView(merged_.data(), static_cast<std::size_t>(n));
+}
+
+void BroadPhase::findPairs(const World& world, std::vector<BodyPair>& pairs) {
+  const PairView found = findPairs(world);
+  pairs.assign(found.data(), found.data() + found.extent(0));
 }
 
 double BroadPhase::bytesPerFloe() const {
   if (n_floes_ == 0) return 0;
-  double bytes =
-      static_cast<double>(is_big_.extent(0) * sizeof(std::uint8_t) + floe_cell_.extent(0) * sizeof(std::uint64_t) +
-                          grid_.entries.extent(0) * sizeof(CellEntry) + grid_.cell_begin.extent(0) * sizeof(std::uint32_t) +
-                          grid_.cell_keys.extent(0) * sizeof(std::uint64_t) +
-                          grid_.cell_key_begin.extent(0) * sizeof(std::int64_t) +
-                          chunk_counts_.extent(0) * sizeof(std::int64_t) +
-                          chunk_slots_.extent(0) * chunk_slots_.extent(1) * sizeof(BodyPair) +
-                          (main_.capacity() + extra_.capacity()) * sizeof(BodyPair));
+  double bytes = static_cast<double>(
+      is_big_.extent(0) * sizeof(std::uint8_t) + floe_cell_.extent(0) * sizeof(std::uint64_t) +
+      grid_.entries.extent(0) * sizeof(CellEntry) + grid_.cell_begin.extent(0) * sizeof(std::uint32_t) +
+      grid_.cell_keys.extent(0) * sizeof(std::uint64_t) + grid_.cell_key_begin.extent(0) * sizeof(std::int64_t) +
+      chunk_counts_.extent(0) * sizeof(std::int64_t) +
+      chunk_slots_.extent(0) * chunk_slots_.extent(1) * sizeof(BodyPair) +
+      (main_.extent(0) + merged_.extent(0) + extra_.capacity()) * sizeof(BodyPair));
   return bytes / static_cast<double>(n_floes_);
 }
 

@@ -37,6 +37,12 @@ struct BodyPair {
   friend bool operator==(const BodyPair& x, const BodyPair& y) { return x.a == y.a && x.b == y.b; }
 };
 
+// The pairs as the narrow phase's kernel bodies read them: a View of the pairs (extent = count) that does
+// not own them (it views BroadPhase's pair View, or a caller's vector), so copies of it into a launch cost no
+// reference counting; valid while its owner is unchanged (BroadPhase: until its next findPairs).
+using PairView = Kokkos::View<const BodyPair*, Kokkos::MemoryUnmanaged>;
+inline PairView pairView(const std::vector<BodyPair>& pairs) { return PairView(pairs.data(), pairs.size()); }
+
 // World AABB of one collision piece of a rigid body (level ice: the prism of piece k of its sheet).
 struct PieceAabb {
   Eigen::Vector3d min_m, max_m;
@@ -69,7 +75,10 @@ class BroadPhase {
   // The options a scenario sets (<broad_phase_*> of <simulation>, docs/scenario.md).
   static Options optionsFrom(const SimulationSettings& simulation);
 
-  // Fills `pairs` (cleared first) with all overlapping pairs, sorted by (a, b). See the header comment.
+  // All overlapping pairs, sorted by (a, b) (see the header comment), in a View of the broad phase's own
+  // buffer: valid until the next call.
+  PairView findPairs(const World& world);
+  // The same copied into `pairs` (tests and tools that keep or edit the list).
   void findPairs(const World& world, std::vector<BodyPair>& pairs);
 
   double cellSize_m() const { return grid_.cell_m; }            // grid cell edge of the last call [m]
@@ -107,7 +116,7 @@ class BroadPhase {
   void chooseGrid(const World& world);
   void buildCells(const World& world);
   Grid grid(const World& world) const;
-  void floeFloePairs(const World& world, std::vector<BodyPair>& out);
+  std::int64_t floeFloePairs(const World& world);  // into main_; returns the count
   void largeBodyPairs(const World& world);
 
   Options options_;
@@ -126,8 +135,10 @@ class BroadPhase {
   std::int64_t max_chunk_pairs_ = 0;          // largest chunk count of the last call (sizes the next slots)
   std::vector<std::int64_t> overflowed_;             // chunks whose pairs did not fit their slot (host, between launches)
   std::int64_t overflow_reruns_ = 0;          // calls that re-ran overflowed chunks
-  std::vector<BodyPair> main_;                // floe-floe pairs of small floes, sorted
-  std::vector<BodyPair> extra_;               // pairs involving big floes or rigid bodies
+  // Floe-floe pairs of small floes, sorted (the gather writes them), and their merge with extra_ (a serial
+  // host merge between launches); Views grown geometrically, on the host between launches.
+  Buffer<BodyPair> main_, merged_;
+  std::vector<BodyPair> extra_;  // pairs involving big floes or rigid bodies (host: few)
 };
 
 }  // namespace icetank

@@ -209,12 +209,11 @@ double NarrowPhase::sheetHalfThickness(const World& world, int level_ice) {
   return 0.5 * world.level_ice[static_cast<std::size_t>(level_ice)].thickness_m;
 }
 
-void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair>& pairs, ContactBuffers& out,
-                                  const ContactCache* warm) {
+void NarrowPhase::computeContacts(const World& world, PairView pairs, ContactBuffers& out, const ContactCache* warm) {
   computeSheetBoxes(world);
-  const Index n_pairs = static_cast<Index>(pairs.size());
+  const Index n_pairs = static_cast<Index>(pairs.extent(0));
   const Index n_blocks = (n_pairs + kPairsPerBlock - 1) / kPairsPerBlock;
-  const BodyPair* const pp = pairs.data();
+  const PairView pp = pairs;
 
   // 1. Count and stage in one pass: each fixed block of pairs writes its contacts and separating axes into
   //    its own fixed-size slots (kernels/buffer.hpp, nextSlotCapacity), counting past their ends without
@@ -265,13 +264,13 @@ void NarrowPhase::computeContacts(const World& world, const std::vector<BodyPair
                  &axes(k, 0),   static_cast<std::int64_t>(axes.extent(1)),   0, Stats{}};
     std::size_t cursor = 0;
     if (options_.use_axis_cache && begin < end) {   // the block's first key: one search, then walk forwards
-      const std::uint64_t ka = stableKey(world, pp[begin].a), kb = stableKey(world, pp[begin].b);
+      const std::uint64_t ka = stableKey(world, pp(begin).a), kb = stableKey(world, pp(begin).b);
       cursor = static_cast<std::size_t>(
           std::partition_point(axis_cache_.begin(), axis_cache_.end(),
                                [&](const AxisEntry& e) { return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, 0); }) -
           axis_cache_.begin());
     }
-    for (Index i = begin; i < end; ++i) processPair(world, pp[i], blk, cursor);
+    for (Index i = begin; i < end; ++i) processPair(world, pp(i), blk, cursor);
     n_contacts_of(k) = blk.n_contacts;
     n_axes_of(k) = blk.n_axes;
     stats_of(k) = blk.stats;

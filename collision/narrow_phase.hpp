@@ -67,8 +67,11 @@ class NarrowPhase {
   explicit NarrowPhase(const Options& options) : options_(options) {}
 
   // Fills `out` (all rows replaced) with the contacts of `pairs`; impulses from `warm` when given.
+  void computeContacts(const World& world, PairView pairs, ContactBuffers& out, const ContactCache* warm = nullptr);
   void computeContacts(const World& world, const std::vector<BodyPair>& pairs, ContactBuffers& out,
-                       const ContactCache* warm = nullptr);
+                       const ContactCache* warm = nullptr) {
+    computeContacts(world, pairView(pairs), out, warm);
+  }
 
   const Stats& stats() const { return stats_; }
   Options& options() { return options_; }

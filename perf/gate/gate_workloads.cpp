@@ -77,10 +77,9 @@ World contactScene(std::int64_t floes) {
 void broadPhase() {
   const World w = contactScene(400);
   BroadPhase bp;
-  std::vector<BodyPair> pairs;
-  bp.findPairs(w, pairs);   // buffers reach their size outside the measured region
+  bp.findPairs(w);  // buffers reach their size outside the measured region
   Measured m("broad_phase");
-  for (int s = 0; s < 3; ++s) bp.findPairs(w, pairs);
+  for (int s = 0; s < 3; ++s) bp.findPairs(w);  // as the step driver calls it (a View, no copy)
 }
 
 void narrowPhase() {

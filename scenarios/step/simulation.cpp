@@ -207,7 +207,7 @@ void Simulation::step() {
   // 2. Collision detection (Sec. 5.1).
   w.floes.updateAabbs();
   for (RigidBody& b : w.bodies) b.updateAabb();
-  s.broad.findPairs(w, s.pairs);
+  s.pairs = s.broad.findPairs(w);
   stage[kStageBroadPhase] = seconds(t1, Clock::now());
   validateAfter(w, kStageBroadPhase);
   auto t2 = Clock::now();

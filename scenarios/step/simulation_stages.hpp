@@ -25,7 +25,7 @@ struct Simulation::Stages {
   NarrowPhase narrow;
   ContactCache cache;
   ContactBuffers contacts;
-  std::vector<BodyPair> pairs;
+  PairView pairs;  // the broad phase's pairs of this step (its buffer, valid until its next call)
   std::unique_ptr<CrushingConstraint> crushing;
   HullRegions hull_regions;   // fixed in the vessel's body frame (from the initial water line)
   CrushingPatches patches;
