@@ -22,11 +22,59 @@ constexpr std::int64_t kStagingSlotSlack = 8;
 constexpr std::int64_t kFirstContactsPerBlock = 3 * kPairsPerBlock;
 constexpr std::int64_t kFirstAxesPerBlock = 2 * kPairsPerBlock;
 
-bool axisLess(std::uint64_t xa, std::uint64_t xb, std::uint32_t xp, std::uint64_t ya, std::uint64_t yb,
-              std::uint32_t yp) {
+ICETANK_KERNEL bool axisLess(std::uint64_t xa, std::uint64_t xb, std::uint32_t xp, std::uint64_t ya, std::uint64_t yb,
+                             std::uint32_t yp) {
   if (xa != ya) return xa < ya;
   if (xb != yb) return xb < yb;
   return xp < yp;
+}
+
+using AxisEntry = NarrowPhase::AxisEntry;
+using AxisTable = NarrowPhase::AxisTable;
+
+// First entry of [lo, hi) not less than (ka, kb, pieces): the bisection of std::partition_point written out
+// (the range is sorted, so the position is unique).
+ICETANK_KERNEL std::int64_t axisLowerBound(const AxisTable& t, std::int64_t lo, std::int64_t hi, std::uint64_t ka,
+                                           std::uint64_t kb, std::uint32_t pieces) {
+  while (lo < hi) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    const AxisEntry& e = t.entries(mid);
+    if (axisLess(e.key_a, e.key_b, e.pieces, ka, kb, pieces))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+// The entry of (ka, kb, pieces), or null. Gallops from `cursor` (entries before it are smaller than every later
+// key of this block), then bisects; leaves `cursor` at the key's position.
+ICETANK_KERNEL const AxisEntry* findAxis(const AxisTable& t, std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces,
+                                         std::int64_t& cursor) {
+  const std::int64_t n = t.length;
+  std::int64_t lo = cursor, step = 1;
+  while (lo + step < n) {
+    const AxisEntry& e = t.entries(lo + step);
+    if (!axisLess(e.key_a, e.key_b, e.pieces, ka, kb, pieces)) break;
+    lo += step;
+    step *= 2;
+  }
+  const std::int64_t first = lo < n ? lo : n, last = lo + step + 1 < n ? lo + step + 1 : n;
+  const std::int64_t at = axisLowerBound(t, first, last, ka, kb, pieces);
+  cursor = at;
+  if (at == n) return nullptr;
+  const AxisEntry& e = t.entries(at);
+  if (e.key_a != ka || e.key_b != kb || e.pieces != pieces) return nullptr;
+  return &e;
+}
+
+// Grows an axis View on the host between launches to at least n (geometric); contents are not kept.
+void growAxisTable(AxisTable& t, std::int64_t n) {
+  if (static_cast<std::int64_t>(t.entries.extent(0)) >= n) return;
+  t.entries = Kokkos::View<AxisEntry*>();  // free first
+  t.entries =
+      Kokkos::View<AxisEntry*>(Kokkos::view_alloc("icetank::narrow_phase::axis_cache", Kokkos::WithoutInitializing),
+                               static_cast<std::size_t>(n + n / 4 + 64));
 }
 
 // A convex floe's one piece is its outline, whose sphere about the body origin is kept in the floe buffers;
@@ -85,26 +133,17 @@ ICETANK_KERNEL void contactTangents(const Eigen::Vector3d& n, Eigen::Vector3d& t
   t2 = n.cross(t1);
 }
 
-const NarrowPhase::AxisEntry* NarrowPhase::findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces,
-                                                    std::size_t& cursor) const {
-  const auto less = [&](const AxisEntry& e) { return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, pieces); };
-  const std::size_t n = axis_cache_.size();
-  // Gallop from the cursor (entries before it are smaller than every later key of this block), then bisect.
-  std::size_t lo = cursor, step = 1;
-  while (lo + step < n && less(axis_cache_[lo + step])) {
-    lo += step;
-    step *= 2;
-  }
-  const auto first = axis_cache_.begin() + static_cast<std::ptrdiff_t>(std::min(lo, n));
-  const auto last = axis_cache_.begin() + static_cast<std::ptrdiff_t>(std::min(lo + step + 1, n));
-  const auto it = std::partition_point(first, last, less);
-  cursor = static_cast<std::size_t>(it - axis_cache_.begin());
-  if (it == axis_cache_.end() || it->key_a != ka || it->key_b != kb || it->pieces != pieces) return nullptr;
-  return &*it;
+void NarrowPhase::loadState(StateReader& in) {
+  in.section("narrow_phase_axes");
+  const std::vector<AxisEntry> axes = in.getVector<AxisEntry>();
+  const auto n = static_cast<std::int64_t>(axes.size());
+  growAxisTable(axis_cache_, n);
+  for (std::int64_t k = 0; k < n; ++k) axis_cache_.entries(k) = axes[static_cast<std::size_t>(k)];
+  axis_cache_.length = n;
 }
 
 void NarrowPhase::processPair(const World& world, const BodyPair& pair, BlockOut& block,
-                              std::size_t& axis_cursor) const {
+                              std::int64_t& axis_cursor) const {
   const BodyPieces A = bodyPieces(world, pair.a);
   const BodyPieces B = bodyPieces(world, pair.b);
   const std::uint64_t ka = stableKey(world, pair.a), kb = stableKey(world, pair.b);
@@ -139,7 +178,7 @@ void NarrowPhase::processPair(const World& world, const BodyPair& pair, BlockOut
       Eigen::Vector3d hint_axis;
       const Eigen::Vector3d* hint = nullptr;
       if (options_.use_axis_cache) {
-        if (const AxisEntry* e = findAxis(ka, kb, pieces, axis_cursor)) {
+        if (const AxisEntry* e = findAxis(axis_cache_, ka, kb, pieces, axis_cursor)) {
           hint_axis = Eigen::Vector3d(e->axis[0], e->axis[1], e->axis[2]);
           hint = &hint_axis;
         }
@@ -262,13 +301,10 @@ void NarrowPhase::computeContacts(const World& world, PairView pairs, ContactBuf
     const Index end = begin + kPairsPerBlock < n_pairs ? begin + kPairsPerBlock : n_pairs;
     BlockOut blk{&staged(k, 0), static_cast<std::int64_t>(staged.extent(1)), 0,
                  &axes(k, 0),   static_cast<std::int64_t>(axes.extent(1)),   0, Stats{}};
-    std::size_t cursor = 0;
+    std::int64_t cursor = 0;
     if (options_.use_axis_cache && begin < end) {   // the block's first key: one search, then walk forwards
       const std::uint64_t ka = stableKey(world, pp(begin).a), kb = stableKey(world, pp(begin).b);
-      cursor = static_cast<std::size_t>(
-          std::partition_point(axis_cache_.begin(), axis_cache_.end(),
-                               [&](const AxisEntry& e) { return axisLess(e.key_a, e.key_b, e.pieces, ka, kb, 0); }) -
-          axis_cache_.begin());
+      cursor = axisLowerBound(axis_cache_, 0, axis_cache_.length, ka, kb, 0);
     }
     for (Index i = begin; i < end; ++i) processPair(world, pp(i), blk, cursor);
     n_contacts_of(k) = blk.n_contacts;
@@ -404,7 +440,7 @@ void NarrowPhase::computeContacts(const World& world, PairView pairs, ContactBuf
 
   // 4. The new separating-axis cache: blocks in order. Stable keys grow with the pair order (floe ids grow
   //    with index), so the concatenation is normally sorted already; sort only if it is not.
-  axis_next_.clear();
+  axis_next_.length = 0;
   if (options_.use_axis_cache) {
     // Concatenate in parallel (block offsets from a serial scan of the block sizes), check the order in
     // parallel, and sort only if some adjacent pair is out of order.
@@ -415,36 +451,36 @@ void NarrowPhase::computeContacts(const World& world, PairView pairs, ContactBuf
       a_sum += n_axes_of(k);
     }
     axis0(n_blocks) = a_sum;
-    axis_next_.resize(static_cast<std::size_t>(axes));
-    AxisEntry* const dst = axis_next_.data();
-    {
-      const detail::ViewTrackingOff no_tracking;
-      const AxisSlots axis_slots = axis_slots_;
-      parallelFor("icetank::narrow_phase::axis_gather", n_blocks, [=](Index k) {
-        const std::int64_t count = n_axes_of(k);
-        for (std::int64_t q = 0; q < count; ++q) dst[axis0(k) + q] = axis_slots(k, q);
-      });
-    }
+    growAxisTable(axis_next_, axes);
+    axis_next_.length = axes;
+    const detail::ViewTrackingOff no_tracking;  // nothing is allocated below
+    const Kokkos::View<AxisEntry*> dst = axis_next_.entries;
+    const AxisSlots axis_slots = axis_slots_;
+    parallelFor("icetank::narrow_phase::axis_gather", n_blocks, [=](Index k) {
+      const std::int64_t count = n_axes_of(k);
+      for (std::int64_t q = 0; q < count; ++q) dst(axis0(k) + q) = axis_slots(k, q);
+    });
     const auto less = [](const AxisEntry& x, const AxisEntry& y) {
       return axisLess(x.key_a, x.key_b, x.pieces, y.key_a, y.key_b, y.pieces);
     };
     const Index n_axes = static_cast<Index>(axes);
     const std::int64_t unsorted = parallelReduceOrdered<std::int64_t>(
         "icetank::narrow_phase::axis_order", n_axes > 0 ? n_axes - 1 : 0, 0,
-        [&](Index b, Index e) {
+        [=](Index b, Index e) {
           std::int64_t c = 0;
-          for (Index i = b; i < e; ++i) c += less(dst[i + 1], dst[i]) ? 1 : 0;
+          for (Index i = b; i < e; ++i) c += less(dst(i + 1), dst(i)) ? 1 : 0;
           return c;
         },
         [](std::int64_t x, std::int64_t y) { return x + y; });
-    if (unsorted > 0)
-      parallelSort("icetank::narrow_phase::axis_sort", axis_next_.begin(), axis_next_.end(), less);   // keys are unique
+    if (unsorted > 0)  // keys are unique
+      parallelSort("icetank::narrow_phase::axis_sort", dst.data(), dst.data() + n_axes, less);
   }
-  axis_cache_.swap(axis_next_);
+  std::swap(axis_cache_, axis_next_);
 }
 
 double NarrowPhase::bytesHeld() const {
-  double bytes = static_cast<double>((axis_cache_.capacity() + axis_next_.capacity()) * sizeof(AxisEntry));
+  double bytes =
+      static_cast<double>((axis_cache_.entries.extent(0) + axis_next_.entries.extent(0)) * sizeof(AxisEntry));
   bytes += static_cast<double>(staged_.extent(0) * staged_.extent(1) * sizeof(Staged) +
                                axis_slots_.extent(0) * axis_slots_.extent(1) * sizeof(AxisEntry) +
                                block_contacts_.extent(0) * (6 * sizeof(std::int64_t) + sizeof(Stats)));

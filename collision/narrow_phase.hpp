@@ -73,32 +73,36 @@ class NarrowPhase {
     computeContacts(world, pairView(pairs), out, warm);
   }
 
+  // A separating axis of last step's pair. The axis is only a hint tested first (any direction that
+  // separates proves separation, and the test itself runs in double), so float keeps the entry at 32 bytes.
+  struct AxisEntry {
+    std::uint64_t key_a, key_b;
+    std::uint32_t pieces;  // piece_a << 16 | piece_b
+    float axis[3];
+  };
+  // The separating-axis cache as kernels read it (like ContactCache::Table): entries sorted by (key_a, key_b,
+  // pieces) in [0, length) of a View, searched by the ICETANK_KERNEL functions of narrow_phase.cpp.
+  struct AxisTable {
+    Kokkos::View<AxisEntry*> entries;
+    std::int64_t length = 0;
+  };
+
   const Stats& stats() const { return stats_; }
   Options& options() { return options_; }
-  void clearAxisCache() { axis_cache_.clear(); }
+  void clearAxisCache() { axis_cache_.length = 0; }
   // Checkpoints: the separating-axis cache (it decides which pairs leave early, and so the statistics).
   void saveState(StateWriter& out) const {
     out.section("narrow_phase_axes");
-    out.putVector(axis_cache_);
+    out.putArray(axis_cache_.entries.data(), static_cast<std::uint64_t>(axis_cache_.length));
   }
-  void loadState(StateReader& in) {
-    in.section("narrow_phase_axes");
-    axis_cache_ = in.getVector<AxisEntry>();
-  }
-  std::int64_t axisCacheSize() const { return static_cast<std::int64_t>(axis_cache_.size()); }
+  void loadState(StateReader& in);
+  std::int64_t axisCacheSize() const { return axis_cache_.length; }
   // Bytes held by the staging and cache buffers per contact of the last call.
   double bytesHeld() const;
   // Calls so far in which a block's contacts or axes overflowed its slot and the block ran again (tests).
   std::int64_t overflowReruns() const { return overflow_reruns_; }
 
  private:
-  // A separating axis of last step's pair. The axis is only a hint tested first (any direction that
-  // separates proves separation, and the test itself runs in double), so float keeps the entry at 32 bytes.
-  struct AxisEntry {
-    std::uint64_t key_a, key_b;
-    std::uint32_t pieces;   // piece_a << 16 | piece_b
-    float axis[3];
-  };
   struct Staged {
     BodyHandle a, b;
     std::uint64_t key_a, key_b;
@@ -120,8 +124,7 @@ class NarrowPhase {
   };
   // `axis_cursor`: position in axis_cache_ at or before this pair's entry. Pairs arrive in key order, so each
   // block of pairs walks the cache forwards (a galloping search from the cursor) instead of searching it all.
-  void processPair(const World& world, const BodyPair& pair, BlockOut& block, std::size_t& axis_cursor) const;
-  const AxisEntry* findAxis(std::uint64_t ka, std::uint64_t kb, std::uint32_t pieces, std::size_t& cursor) const;
+  void processPair(const World& world, const BodyPair& pair, BlockOut& block, std::int64_t& axis_cursor) const;
 
   // Boxes of every sheet's convex pieces, sheet k's at sheet_box_offset_[k] (recomputed per call: fracture
   // changes the pieces between steps; O(sheet vertices)).
@@ -148,8 +151,8 @@ class NarrowPhase {
   std::int64_t max_block_contacts_ = 0, max_block_axes_ = 0;   // largest block of the last call
   std::vector<std::int64_t> overflowed_;   // blocks that ran out of slot (host, between launches)
   std::int64_t overflow_reruns_ = 0;       // calls that re-ran overflowed blocks
-  std::vector<AxisEntry> axis_cache_;
-  std::vector<AxisEntry> axis_next_;
+  // This step's cache and the next (filled by axis_gather, then swapped); Views grown geometrically.
+  AxisTable axis_cache_, axis_next_;
 };
 
 }  // namespace icetank
