@@ -145,22 +145,27 @@ void parallelForBlocks(const char* label, Index n, Index block, const Body& body
 }
 
 // Deterministic reduction: map(begin, end) -> T per fixed block, then combine(acc, part) serially in order.
-// By value: the block body holds copies of `map` and of the bounds (as a device kernel would), writes its
-// result to its own slot, and the reduction returns T; nothing is shared but the slot array.
+// By value: the block body holds copies of `map`, of the bounds and of the slot View (as a device kernel
+// would), writes its result to its own slot, and the reduction returns T; nothing is shared but the slots.
+// T must be trivially copyable (the slots are not initialized: every block writes its own).
 template <class T, class Map, class Combine>
 T parallelReduceOrdered(const char* label, Index n, T init, const Map& map, const Combine& combine,
                         Index block = 4096) {
   if (n <= 0) return init;
   const Index n_blocks = (n + block - 1) / block;
-  std::vector<T> partial(static_cast<std::size_t>(n_blocks), init);
-  T* const slots = partial.data();
+  if constexpr (!detail::kKokkosIsParallel) {
+    // One block runs inline on TBB's side (forEachBlock would too): no slots to allocate, the same bits.
+    if (n_blocks == 1) return combine(init, map(Index{0}, n));
+  }
+  const Kokkos::View<T*> slots(Kokkos::view_alloc("icetank::reduce_slots", Kokkos::WithoutInitializing),
+                               static_cast<std::size_t>(n_blocks));
   detail::forEachBlock(label, n_blocks, [=](Index b) {
     const Index begin = b * block;
     const Index end = begin + block < n ? begin + block : n;
-    slots[b] = map(begin, end);
+    slots(b) = map(begin, end);
   });
   T acc = init;
-  for (const T& p : partial) acc = combine(acc, p);
+  for (Index b = 0; b < n_blocks; ++b) acc = combine(acc, slots(b));
   return acc;
 }
 
