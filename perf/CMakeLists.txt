@@ -22,3 +22,4 @@ icetank_add_benchmark(gate_workloads gate/gate_workloads.cpp)
 target_compile_definitions(gate_workloads PRIVATE ICETANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")   # perf/gate/ data
 icetank_add_benchmark(jammed_bench jammed_bench.cpp)   # issue 20: jammed, contact-dominated fields
 icetank_add_benchmark(frozen_state_convergence frozen_state_convergence.cpp)   # issue 13: tolerance vs load, chaos out
+target_link_libraries(frozen_state_convergence PRIVATE icetank_sweep)   # sweepPercentile

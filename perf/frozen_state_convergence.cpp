@@ -23,6 +23,7 @@
 #include "scenarios/scene/builtin.hpp"
 #include "scenarios/step/simulation.hpp"
 #include "scenarios/step/simulation_checkpoint.hpp"
+#include "scenarios/sweep/sweep_summary.hpp"
 
 #include <unistd.h>
 
@@ -51,12 +52,6 @@ std::vector<std::string> splitList(const std::string& s) {
 }
 
 double horizontal(const Eigen::Vector3d& f) { return std::hypot(f.x(), f.y()); }
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, p / 100 * v.size()))];
-}
 
 struct Sample {
   std::vector<double> load_N;   // per tolerance
@@ -159,7 +154,7 @@ int main(int argc, char** argv) {
       for (double x : load) mean += x;
       mean /= std::max<std::size_t>(1, load.size());
       std::printf("frozen seed=%s tolerance=%g samples=%zu mean_N=%.6g p99_N=%.6g max_N=%.6g iterations=%.1f\n",
-                  seed.c_str(), tolerances[t], load.size(), mean, percentile(load, 99),
+                  seed.c_str(), tolerances[t], load.size(), mean, sweepPercentile(load, 99),
                   load.empty() ? 0.0 : *std::max_element(load.begin(), load.end()),
                   iterations / std::max<std::size_t>(1, samples.size()));
     }
@@ -181,10 +176,10 @@ int main(int argc, char** argv) {
     double var = 0;
     for (const Sample& s : all) var += std::pow(s.load_N[t] - s.load_N[t + 1] - mean_diff, 2);
     const double se = n > 1 ? std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n)) : 0;
-    const double p99_tight = percentile(tight, 99);
+    const double p99_tight = sweepPercentile(tight, 99);
     std::printf("move tolerance=%g->%g samples=%zu mean_move=%.3f%% standard_error=%.3f%% p99_move=%.3f%%\n",
                 tolerances[t], tolerances[t + 1], n, 100 * mean_diff / mean_tight, 100 * se / mean_tight,
-                100 * (percentile(loose, 99) - p99_tight) / p99_tight);
+                100 * (sweepPercentile(loose, 99) - p99_tight) / p99_tight);
   }
   std::printf("restart_check restarts=%lld mismatches=%lld\n", static_cast<long long>(restart_checks),
               static_cast<long long>(restart_mismatches));

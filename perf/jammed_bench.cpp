@@ -93,11 +93,17 @@ Scenario withSolver(Scenario sc, const SolverChoice& c) {
   return sc;
 }
 
-Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t steps, bool callgrind) {
+// A restart from `checkpoint` without periodic checkpoints.
+SimulationOptions restartFrom(const std::string& checkpoint) {
   SimulationOptions o;
   o.restart = std::make_shared<const Checkpoint>(readCheckpointFile(checkpoint));
   o.restart_path = checkpoint;
   o.checkpoint_interval_wall_s = 0;
+  return o;
+}
+
+Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t steps, bool callgrind) {
+  SimulationOptions o = restartFrom(checkpoint);
   o.write_output = false;   // the result files of the jam's directory are not needed (nor there, with --from-checkpoint)
   Simulation sim(sc, o);
   Timed t;
@@ -131,11 +137,8 @@ Timed timedRun(const Scenario& sc, const std::string& checkpoint, std::int64_t s
 // S steps at the scene's own solver from the jam's checkpoint, continuing the jam's output directory (a
 // restart continues its result file); returns the checkpoint after them ("" on failure).
 std::string settle(const Scenario& sc, const std::string& jam_checkpoint, std::int64_t steps, const fs::path& dir) {
-  SimulationOptions o;
-  o.restart = std::make_shared<const Checkpoint>(readCheckpointFile(jam_checkpoint));
-  o.restart_path = jam_checkpoint;
+  SimulationOptions o = restartFrom(jam_checkpoint);
   o.output_directory = dir.string();
-  o.checkpoint_interval_wall_s = 0;
   Simulation sim(sc, o);
   const auto t0 = std::chrono::steady_clock::now();
   double iterations = 0;

@@ -58,32 +58,20 @@ inline double nncgBeta(double step_squared, double previous_step_squared) {
 // step of this iteration (impulse minus the iteration's start); the start of the next iteration := x.
 struct NncgStepKernel {
   Kokkos::View<std::int64_t* [3]> manifold;
-  Kokkos::View<double * [PgsRow::kWidth]> row;
-  Kokkos::View<double*[3]> impulse, previous, direction;
+  Kokkos::View<double* [PgsRow::kWidth]> row;
+  Kokkos::View<double* [3]> impulse, previous, direction;
   Vec3Buffer v, w;
   Buffer<double> im;
   Buffer<std::uint8_t> dyn;
   double beta;
 
   NncgStepKernel(const PgsRows& r, const NncgState& s, const SolverBodies& b, double beta_k)
-      : manifold(r.manifold),
-        row(r.row),
-        impulse(r.impulse_Ns),
-        previous(s.previous_Ns),
-        direction(s.direction_Ns),
-        v(b.v_mps),
-        w(b.w_radps),
-        im(b.inv_mass_perkg),
-        dyn(b.dynamic),
-        beta(beta_k) {}
+      : manifold(r.manifold), row(r.row), impulse(r.impulse_Ns), previous(s.previous_Ns), direction(s.direction_Ns),
+        v(b.v_mps), w(b.w_radps), im(b.inv_mass_perkg), dyn(b.dynamic), beta(beta_k) {}
 
   ICETANK_KERNEL void operator()(std::int64_t m) const {
-    using R = PgsRow;
-    const std::int64_t a = manifold(m, 0), b = manifold(m, 1);
-    Eigen::Vector3d va = load3(v, a), wa = load3(w, a), vb = load3(v, b), wb = load3(w, b);
-    const double ima = im(a), imb = im(b);
-    const std::int64_t begin = manifold(m, 2), end = manifold(m + 1, 2);
-    for (std::int64_t i = begin; i < end; ++i) {
+    SlotVelocities s(manifold(m, 0), manifold(m, 1), v, w, im);
+    for (std::int64_t i = manifold(m, 2); i < manifold(m + 1, 2); ++i) {
       const double* r = &row(i, 0);
       for (int c = 0; c < 3; ++c) {
         const double step = impulse(i, c) - previous(i, c);
@@ -91,23 +79,11 @@ struct NncgStepKernel {
         direction(i, c) = step + dp;
         impulse(i, c) += dp;
         previous(i, c) = impulse(i, c);
-        if (dp == 0) continue;
-        // Column 3c is the direction (n, t1, t2), kKa/kKb + 3c its angular responses (pgs_rows.hpp).
-        const Eigen::Vector3d d(r[3 * c], r[3 * c + 1], r[3 * c + 2]);
-        va -= (ima * dp) * d;
-        wa -= dp * Eigen::Vector3d(r[R::kKa + 3 * c], r[R::kKa + 3 * c + 1], r[R::kKa + 3 * c + 2]);
-        vb += (imb * dp) * d;
-        wb += dp * Eigen::Vector3d(r[R::kKb + 3 * c], r[R::kKb + 3 * c + 1], r[R::kKb + 3 * c + 2]);
+        // Record column 3c is the direction (n, t1, t2), kKa/kKb + 3c its responses (pgs_rows.hpp).
+        if (dp != 0) s.apply(r, 3 * c, rowVector(r, 3 * c), dp);
       }
     }
-    if (dyn(a)) {
-      store3(v, a, va);
-      store3(w, a, wa);
-    }
-    if (dyn(b)) {
-      store3(v, b, vb);
-      store3(w, b, wb);
-    }
+    s.store(v, w, dyn);
   }
 };
 

@@ -71,6 +71,45 @@ void storePgsImpulses(const PgsRows& rows, ContactBuffers& contacts);
 // One projected Gauss-Seidel iteration over manifold slot `m`: normal rows, then friction with this
 // iteration's normal impulse (Catto 2005 Sec. 7.2, as Bullet orders them), projected onto the cone mu p_n of
 // this step (the disk for Isotropic, each tangent on its own for Pyramid).
+// Three consecutive columns of a slot's record as a vector (a direction, an arm, a response).
+ICETANK_KERNEL inline Eigen::Vector3d rowVector(const double* r, int c) { return {r[c], r[c + 1], r[c + 2]}; }
+
+// The two bodies of a manifold slot in registers for all of the slot's rows: loaded once, changed by impulses
+// along the rows' directions, written back once (PgsVelocityKernel, NncgStepKernel in nncg_step.hpp). A body
+// that takes no impulses has zero inverse mass and zero responses: its copy only ever adds zeros, and it is not
+// written back (many manifolds of one colour may share it).
+struct SlotVelocities {
+  std::int64_t a, b;
+  Eigen::Vector3d va, wa, vb, wb;
+  double ima, imb;
+
+  ICETANK_KERNEL SlotVelocities(std::int64_t body_a, std::int64_t body_b, const Vec3Buffer& v, const Vec3Buffer& w,
+                                const Buffer<double>& im)
+      : a(body_a), b(body_b), va(load3(v, body_a)), wa(load3(w, body_a)), vb(load3(v, body_b)),
+        wb(load3(w, body_b)), ima(im(body_a)), imb(im(body_b)) {}
+
+  // Impulse dp along direction d (its responses at record column c) on b, -dp on a.
+  ICETANK_KERNEL void apply(const double* r, int c, const Eigen::Vector3d& d, double dp) {
+    va -= (ima * dp) * d;
+    wa -= dp * rowVector(r, PgsRow::kKa + c);
+    vb += (imb * dp) * d;
+    wb += dp * rowVector(r, PgsRow::kKb + c);
+  }
+  ICETANK_KERNEL Eigen::Vector3d relative(const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) const {
+    return (vb + wb.cross(r_b)) - (va + wa.cross(r_a));
+  }
+  ICETANK_KERNEL void store(const Vec3Buffer& v, const Vec3Buffer& w, const Buffer<std::uint8_t>& dyn) const {
+    if (dyn(a)) {
+      store3(v, a, va);
+      store3(w, a, wa);
+    }
+    if (dyn(b)) {
+      store3(v, b, vb);
+      store3(w, b, wb);
+    }
+  }
+};
+
 struct PgsVelocityKernel {
   Kokkos::View<std::int64_t* [3]> manifold;
   Kokkos::View<double* [3]> change_scale;
@@ -85,46 +124,30 @@ struct PgsVelocityKernel {
       : manifold(r.manifold), change_scale(r.change_scale_Ns), row(r.row), impulse(r.impulse_Ns), v(b.v_mps),
         w(b.w_radps), im(b.inv_mass_perkg), dyn(b.dynamic), pyramid(pyramid_friction) {}
 
-  ICETANK_KERNEL static Eigen::Vector3d at(const double* r, int c) { return {r[c], r[c + 1], r[c + 2]}; }
-
   ICETANK_KERNEL void operator()(std::int64_t m) const {
     using R = PgsRow;
-    const std::int64_t a = manifold(m, 0), b = manifold(m, 1);
-    // A body that takes no impulses has zero inverse mass and zero responses: its local copy only ever adds
-    // zeros, and it is not written back (many manifolds of one colour may share it).
-    Eigen::Vector3d va = load3(v, a), wa = load3(w, a), vb = load3(v, b), wb = load3(w, b);
-    const double ima = im(a), imb = im(b);
-    // Impulse dp along direction d (response column c) on b, -dp on a.
-    auto apply = [&](const double* r, int c, const Eigen::Vector3d& d, double dp) {
-      va -= (ima * dp) * d;
-      wa -= dp * at(r, R::kKa + c);
-      vb += (imb * dp) * d;
-      wb += dp * at(r, R::kKb + c);
-    };
-    auto vrel = [&](const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) -> Eigen::Vector3d {
-      return (vb + wb.cross(r_b)) - (va + wa.cross(r_a));
-    };
+    SlotVelocities s(manifold(m, 0), manifold(m, 1), v, w, im);
     double dmax = 0, pmax = 0, step_squared = 0;
     const std::int64_t begin = manifold(m, 2), end = manifold(m + 1, 2);
     // LayoutRight: the columns of one slot are contiguous.
     for (std::int64_t i = begin; i < end; ++i) {
       const double* r = &row(i, 0);
       double* p_i = &impulse(i, 0);
-      const Eigen::Vector3d u = at(r, R::kN);
-      const double vn = u.dot(vrel(at(r, R::kRa), at(r, R::kRb)));
+      const Eigen::Vector3d u = rowVector(r, R::kN);
+      const double vn = u.dot(s.relative(rowVector(r, R::kRa), rowVector(r, R::kRb)));
       const double old = p_i[0];
       const double p = std::min(std::max(old + r[R::kNormalMass] * (r[R::kTarget] - vn), 0.0), r[R::kLimit]);
       p_i[0] = p;
       dmax = std::max(dmax, std::abs(p - old));
       pmax = std::max(pmax, p);
       step_squared += (p - old) * (p - old);
-      apply(r, 0, u, p - old);
+      s.apply(r, 0, u, p - old);
     }
     for (std::int64_t i = begin; i < end; ++i) {
       const double* r = &row(i, 0);
       double* p_i = &impulse(i, 0);
-      const Eigen::Vector3d u1 = at(r, R::kT1), u2 = at(r, R::kT2), r_a = at(r, R::kRa), r_b = at(r, R::kRb);
-      const Eigen::Vector3d vr = vrel(r_a, r_b);
+      const Eigen::Vector3d u1 = rowVector(r, R::kT1), u2 = rowVector(r, R::kT2), r_a = rowVector(r, R::kRa), r_b = rowVector(r, R::kRb);
+      const Eigen::Vector3d vr = s.relative(r_a, r_b);
       const double v1 = u1.dot(vr), v2 = u2.dot(vr);
       const double o1 = p_i[1], o2 = p_i[2];
       const double radius = r[R::kMu] * p_i[0];
@@ -139,35 +162,28 @@ struct PgsVelocityKernel {
         }
         const double d1 = q1 - o1, d2 = q2 - o2;
         const Eigen::Vector3d p = d1 * u1 + d2 * u2;
-        va -= ima * p;
-        wa -= d1 * at(r, R::kKa + 3) + d2 * at(r, R::kKa + 6);
-        vb += imb * p;
-        wb += d1 * at(r, R::kKb + 3) + d2 * at(r, R::kKb + 6);
+        s.va -= s.ima * p;
+        s.wa -= d1 * rowVector(r, R::kKa + 3) + d2 * rowVector(r, R::kKa + 6);
+        s.vb += s.imb * p;
+        s.wb += d1 * rowVector(r, R::kKb + 3) + d2 * rowVector(r, R::kKb + 6);
         dmax = std::max(dmax, std::sqrt(d1 * d1 + d2 * d2));   // |dp_t|: impulses far below overflow
         step_squared += d1 * d1 + d2 * d2;
       } else {
         // Two-direction pyramid (the paper's choice, Sec. 7): each tangent on its own.
         q1 = o1 - r[R::kAxisMass] * v1;
         q1 = std::min(std::max(q1, -radius), radius);
-        apply(r, 3, u1, q1 - o1);
-        const double v2b = u2.dot(vrel(r_a, r_b));
+        s.apply(r, 3, u1, q1 - o1);
+        const double v2b = u2.dot(s.relative(r_a, r_b));
         q2 = o2 - r[R::kAxisMass + 1] * v2b;
         q2 = std::min(std::max(q2, -radius), radius);
-        apply(r, 6, u2, q2 - o2);
+        s.apply(r, 6, u2, q2 - o2);
         dmax = std::max(dmax, std::max(std::abs(q1 - o1), std::abs(q2 - o2)));
         step_squared += (q1 - o1) * (q1 - o1) + (q2 - o2) * (q2 - o2);
       }
       p_i[1] = q1;
       p_i[2] = q2;
     }
-    if (dyn(a)) {
-      store3(v, a, va);
-      store3(w, a, wa);
-    }
-    if (dyn(b)) {
-      store3(v, b, vb);
-      store3(w, b, wb);
-    }
+    s.store(v, w, dyn);
     change_scale(m, 0) = dmax;
     change_scale(m, 1) = pmax;
     change_scale(m, 2) = step_squared;
