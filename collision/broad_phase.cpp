@@ -74,6 +74,55 @@ void growView(V& v, std::int64_t n, const char* label) {
   v = V(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), static_cast<std::size_t>(n + n / 16 + 16));
 }
 
+// Merges the sorted pairs old[0, n_old) that `keep` accepts (all of them if keep_all) with the sorted
+// pairs add[0, n_add), no pair in both, into `out` (grown as needed); returns the count. In parallel per
+// chunk of `old`: chunk c takes the added pairs from its first pair's key up to the next chunk's, so that its
+// output offset is its kept count's scan plus that range's start. On the host (`add` is a host pointer).
+template <class Keep>
+std::int64_t mergeSortedPairs(const Buffer<BodyPair>& old, std::int64_t n_old, bool keep_all, const Keep& keep,
+                              const BodyPair* add, std::int64_t n_add, Buffer<BodyPair>& out,
+                              Buffer<std::int64_t>& kept_counts, Buffer<std::int64_t>& add_begin) {
+  constexpr std::int64_t kPairsPerChunk = 8192;
+  const std::int64_t n_chunks = std::max<std::int64_t>(1, (n_old + kPairsPerChunk - 1) / kPairsPerChunk);
+  growView(kept_counts, n_chunks + 1, "icetank::broad_phase::kept_counts");
+  growView(add_begin, n_chunks + 1, "icetank::broad_phase::add_begin");
+  const auto kept = kept_counts, begin = add_begin;
+  // Blocks of chunks, one chunk each (parallelForBlocks has no inline cut-off on the block count).
+  parallelForBlocks("icetank::broad_phase::merge_count", n_chunks, 1, [=](Index c, Index) {
+    const std::int64_t b = c * kPairsPerChunk, e = std::min(b + kPairsPerChunk, n_old);
+    std::int64_t k = e - b;
+    if (!keep_all) {
+      k = 0;
+      for (std::int64_t t = b; t < e; ++t) k += keep(old(t)) ? 1 : 0;
+    }
+    kept(c) = k;
+    begin(c) = c == 0 ? 0 : std::lower_bound(add, add + n_add, old(b)) - add;
+  });
+  begin(n_chunks) = n_add;
+  const std::int64_t total = exclusiveScanInPlace(kept.data(), n_chunks) + n_add;
+  growPairs(out, total, "icetank::broad_phase::merged_pairs");
+  const Buffer<BodyPair> dst = out;
+  parallelForBlocks("icetank::broad_phase::merge", n_chunks, 1, [=](Index c, Index) {
+    std::int64_t t = c * kPairsPerChunk;
+    const std::int64_t e = std::min(t + kPairsPerChunk, n_old);
+    std::int64_t u = begin(c);
+    const std::int64_t u_end = begin(c + 1);
+    std::int64_t w = kept(c) + begin(c);
+    while (true) {
+      if (!keep_all)
+        while (t < e && !keep(old(t))) ++t;
+      if (t == e) break;
+      if (u < u_end && add[u] < old(t)) {
+        dst(w++) = add[u++];
+      } else {
+        dst(w++) = old(t++);
+      }
+    }
+    while (u < u_end) dst(w++) = add[u++];
+  });
+  return total;
+}
+
 using Grid = BroadPhase::Grid;
 using CellEntry = BroadPhase::CellEntry;
 
@@ -123,8 +172,9 @@ ICETANK_KERNEL inline std::int64_t clampCell(double x, double origin, double inv
 template <class Emit>
 ICETANK_KERNEL void queryGrid(const Grid& g, const Eigen::Vector3d& qlo, const Eigen::Vector3d& qhi, const Emit& emit) {
   if (g.n_entries == 0) return;
-  // Centres of small floes that can overlap the query box lie within half the largest extent of it.
-  const double reach = 0.5 * g.max_small_m, inv_h = 1.0 / g.cell_m;
+  // Centres of small floes that can overlap the query box lie within half the largest extent of it, and an
+  // entry's centre lies within drift_m of its cell.
+  const double reach = 0.5 * g.max_small_m + g.drift_m, inv_h = 1.0 / g.cell_m;
   if (qhi.x() + reach < g.origin_x || qhi.y() + reach < g.origin_y) return;
   if (qlo.x() - reach > g.origin_x + static_cast<double>(g.nx) * g.cell_m ||
       qlo.y() - reach > g.origin_y + static_cast<double>(g.ny) * g.cell_m)
@@ -186,14 +236,14 @@ BroadPhase::Options BroadPhase::optionsFrom(const SimulationSettings& simulation
   o.big_floe_factor = simulation.broad_phase_big_floe_factor;
   o.cells_per_extent = simulation.broad_phase_cells_per_extent;
   o.force_sorted_cells = simulation.broad_phase_cell_table == SimulationSettings::CellTable::Sorted;
+  o.margin_per_extent = simulation.broad_phase_margin_per_extent;
   return o;
 }
 
 void BroadPhase::chooseGrid(const World& world) {
-  const FloeBuffers& f = world.floes;
-  const Index n = f.size();
-  const auto lo = f.aabb_min_m;
-  const auto hi = f.aabb_max_m;
+  const Index n = world.floes.size();
+  const auto lo = box_lo_;
+  const auto hi = box_hi_;
   // Mean xy extent (ordered reduction: the same sum at any thread count), then the big-floe threshold.
   const double sum_extent = parallelReduceOrdered(
       "icetank::broad_phase::mean_extent", n, 0.0,
@@ -264,10 +314,9 @@ void BroadPhase::chooseGrid(const World& world) {
 }
 
 void BroadPhase::buildCells(const World& world) {
-  const FloeBuffers& f = world.floes;
-  const Index n = f.size();
-  const auto lo = f.aabb_min_m;
-  const auto hi = f.aabb_max_m;
+  const Index n = world.floes.size();
+  const auto lo = box_lo_;
+  const auto hi = box_hi_;
   growView(floe_cell_, n, "icetank::broad_phase::floe_cell");
   const auto cell_of = floe_cell_;
   const auto is_big = is_big_;
@@ -283,6 +332,9 @@ void BroadPhase::buildCells(const World& world) {
   growView(grid_.entries, n_small, "icetank::broad_phase::entries");
   grid_.n_entries = n_small;
   grid_.n_keys = 0;
+  grid_.drift_m = 0;
+  growView(entry_of_, n, "icetank::broad_phase::entry_of");
+  std::uint32_t* const entry_of = entry_of_.data();
   CellEntry* const entries = grid_.entries.data();
   if (grid_.dense) {
     // Counting sort by cell: O(N + cells), and floes stay in index order inside a cell.
@@ -297,6 +349,7 @@ void BroadPhase::buildCells(const World& world) {
     for (Index i = 0; i < n; ++i) {
       if (is_big(i)) continue;
       const std::uint64_t c = cell_of(i);
+      entry_of[i] = begin[c];
       entries[begin[c]++] = makeEntry(c, i, lo, hi);
     }
     for (std::int64_t c = n_cells; c > 0; --c) begin[c] = begin[c - 1];
@@ -320,12 +373,13 @@ void BroadPhase::buildCells(const World& world) {
     }
   }
   grid_.cell_key_begin(grid_.n_keys) = n_small;
+  parallelFor("icetank::broad_phase::entry_of", n_small, [=](Index k) { entry_of[entries[k].floe] = static_cast<std::uint32_t>(k); });
 }
 
-BroadPhase::Grid BroadPhase::grid(const World& world) const {
+BroadPhase::Grid BroadPhase::grid() const {
   Grid g = grid_;   // Views by value: the same allocations, no copy of their contents
-  g.lo = world.floes.aabb_min_m;
-  g.hi = world.floes.aabb_max_m;
+  g.lo = box_lo_;
+  g.hi = box_hi_;
   return g;
 }
 
@@ -339,6 +393,215 @@ BroadPhase::CellEntry BroadPhase::makeEntry(std::uint64_t cell, std::int64_t i, 
   e.max_x = floatAbove(hi(i, 0));
   e.max_y = floatAbove(hi(i, 1));
   return e;
+}
+
+std::int64_t BroadPhase::refreshBoxes(const World& world, bool all) {
+  const FloeBuffers& f = world.floes;
+  const Index n = f.size();
+  if (all) {
+    growView(box_lo_, n, "icetank::broad_phase::box_lo");
+    growView(box_hi_, n, "icetank::broad_phase::box_hi");
+    growView(ref_position_m_, n, "icetank::broad_phase::ref_position");
+    growView(ref_orientation_, n, "icetank::broad_phase::ref_orientation");
+    growView(refreshed_, n, "icetank::broad_phase::refreshed");
+  }
+  const auto pos = f.position_m;
+  const auto radius = f.bounding_radius_m;
+  const auto ori = f.orientation;
+  const auto voff = f.vertex_offset;
+  const auto verts = f.vertices_m;
+  const auto thick = f.thickness_m;
+  const auto lo = box_lo_, hi = box_hi_, ref_p = ref_position_m_;
+  const auto ref_q = ref_orientation_;
+  const auto refreshed = refreshed_;
+  const double margin = margin_m_;
+  // 1. Which floes may have left their boxes: a branch-free pass over the poses (most floes stay).
+  const std::int64_t count = parallelReduceOrdered(
+      "icetank::broad_phase::refresh_test", n, std::int64_t{0},
+      [=](Index b, Index e) {
+        std::int64_t c = 0;
+        for (Index i = b; i < e; ++i) {
+          bool leave = true;
+          if (!all) {
+            // Farthest any point of the floe can be from where it was when its box was made: a + b with
+            // a = |p - p0|, b = 2 |q - q0| r (header comment; q and -q are the same rotation). Tested without
+            // square roots as 2 (a^2 + b^2) <= limit^2, which implies a + b <= limit (it refreshes up to
+            // sqrt 2 early when both terms are alike). The box corners are rounded at the scale of |p| + r
+            // (|px| + |py| + |pz| bounds its largest coordinate): the limit is that much below the margin, so
+            // that a kept box contains the floe in floating point too.
+            double a2 = 0, d_minus = 0, d_plus = 0, p_abs = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double d = pos(i, k) - ref_p(i, k);
+              a2 += d * d;
+              p_abs += std::abs(pos(i, k));
+            }
+            for (int k = 0; k < 4; ++k) {
+              const double m = ori(i, k) - ref_q(i, k), p = ori(i, k) + ref_q(i, k);
+              d_minus += m * m;
+              d_plus += p * p;
+            }
+            const double r = radius(i);
+            const double b2 = 4.0 * (d_minus < d_plus ? d_minus : d_plus) * r * r;
+            const double limit_m = margin - 1e-12 * (p_abs + r);
+            leave = !(limit_m > 0 && 2.0 * (a2 + b2) <= limit_m * limit_m);
+          }
+          refreshed(i) = leave ? 1 : 0;
+          c += leave ? 1 : 0;
+        }
+        return c;
+      },
+      [](std::int64_t a, std::int64_t b) { return a + b; });
+  // 2. Their new boxes and reference poses.
+  if (count == 0) return 0;
+  parallelFor("icetank::broad_phase::refresh_boxes", n, [=](Index i) {
+    if (!refreshed(i)) return;
+    const Eigen::Quaterniond q = loadQuat(ori, i);
+    const Eigen::Vector3d p = load3(pos, i);
+    Eigen::Vector3d box_lo, box_hi;
+    floeAabb(q, p, thick(i), verts, voff(i), voff(i + 1), box_lo, box_hi);
+    store3(lo, i, box_lo.array() - margin);
+    store3(hi, i, box_hi.array() + margin);
+    store3(ref_p, i, p);
+    storeQuat(ref_q, i, q);
+  });
+  return count;
+}
+
+double BroadPhase::meanBoxExtent_m(std::int64_t n) const {
+  if (n == 0) return 0;
+  const auto lo = box_lo_, hi = box_hi_;
+  const double sum = parallelReduceOrdered(
+      "icetank::broad_phase::box_extent", n, 0.0,
+      [=](Index b, Index e) {
+        double s = 0;
+        for (Index i = b; i < e; ++i) s += std::max(hi(i, 0) - lo(i, 0), hi(i, 1) - lo(i, 1));
+        return s;
+      },
+      [](double a, double b) { return a + b; });
+  return sum / static_cast<double>(n);
+}
+
+bool BroadPhase::updateCellsInPlace() {
+  // The refreshed floes of the grid, ascending (count, scan, fill over fixed blocks).
+  const Index n = n_floes_;
+  constexpr Index kBlock = 4096;
+  const Index n_blocks = (n + kBlock - 1) / kBlock;
+  growView(fresh_counts_, n_blocks + 1, "icetank::broad_phase::refreshed_counts");
+  const auto counts = fresh_counts_;
+  const auto refreshed = refreshed_;
+  const auto is_big = is_big_;
+  parallelForBlocks("icetank::broad_phase::refreshed_count", n, kBlock, [=](Index b, Index e) {
+    std::int64_t c = 0;
+    for (Index i = b; i < e; ++i) c += refreshed(i) && !is_big(i) ? 1 : 0;
+    counts(b / kBlock) = c;
+  });
+  n_refreshed_small_ = exclusiveScanInPlace(counts.data(), n_blocks);
+  n_refreshed_in_grid_ = n_refreshed_small_;
+  growView(refreshed_small_, n_refreshed_small_, "icetank::broad_phase::refreshed_small");
+  const auto list = refreshed_small_;
+  parallelForBlocks("icetank::broad_phase::refreshed_fill", n, kBlock, [=](Index b, Index e) {
+    std::int64_t w = counts(b / kBlock);
+    for (Index i = b; i < e; ++i)
+      if (refreshed(i) && !is_big(i)) list(w++) = static_cast<std::uint32_t>(i);
+  });
+
+  // Each one stays in the cell it was sorted into while its centre is within the drift allowance of that
+  // cell and its box within the grid's reach: then only its entry's float box changes. Else it leaves the
+  // grid and is handled as a big floe (queried every call) until the grid is rebuilt.
+  const double drift_m = 0.5 * grid_.cell_m;
+  const double ox = grid_.origin_x, oy = grid_.origin_y, h = grid_.cell_m, max_small = grid_.max_small_m;
+  const std::int64_t nx = grid_.nx;
+  const auto lo = box_lo_, hi = box_hi_;
+  const auto cell_of = floe_cell_;
+  const auto entry_of = entry_of_;
+  const auto entries = grid_.entries;
+  const std::int64_t strays = parallelReduceOrdered(
+      "icetank::broad_phase::cells_in_place", n_refreshed_small_, std::int64_t{0},
+      [=](Index b, Index e) {
+        std::int64_t out = 0;
+        for (Index k = b; k < e; ++k) {
+          const std::uint32_t i = list(k);
+          const double cx = 0.5 * (lo(i, 0) + hi(i, 0)), cy = 0.5 * (lo(i, 1) + hi(i, 1));
+          const auto key = static_cast<std::int64_t>(cell_of(i));
+          const double x0 = ox + static_cast<double>(key % nx) * h, y0 = oy + static_cast<double>(key / nx) * h;
+          const bool inside = cx >= x0 - drift_m && cx <= x0 + h + drift_m && cy >= y0 - drift_m && cy <= y0 + h + drift_m;
+          const bool fits = hi(i, 0) - lo(i, 0) <= max_small && hi(i, 1) - lo(i, 1) <= max_small;
+          CellEntry& c = entries(entry_of(i));
+          if (inside && fits) {
+            c = makeEntry(c.cell, i, lo, hi);
+          } else {   // an empty float box: no query passes it
+            c.min_x = c.min_y = std::numeric_limits<float>::infinity();
+            c.max_x = c.max_y = -std::numeric_limits<float>::infinity();
+            ++out;
+          }
+        }
+        return out;
+      },
+      [](std::int64_t a, std::int64_t b) { return a + b; });
+  if (strays == 0) {
+    grid_.drift_m = drift_m;
+    return true;
+  }
+  // Few big floes and strays are queried on the host every call, and against each other pairwise: past a
+  // few hundred, rebuilding the grid is cheaper.
+  if (static_cast<std::int64_t>(big_.size()) + strays > 256 + n / 4096) return false;
+  std::vector<std::uint32_t> leaving;
+  for (Index k = 0; k < n_refreshed_small_; ++k) {
+    const CellEntry& c = entries(entry_of(list(k)));
+    if (c.min_x > c.max_x) leaving.push_back(list(k));
+  }
+  for (std::uint32_t i : leaving) is_big(i) = 1;
+  std::vector<std::uint32_t> big(big_.size() + leaving.size());
+  std::merge(big_.begin(), big_.end(), leaving.begin(), leaving.end(), big.begin());
+  big_.swap(big);
+  // Drop them from the query list (they are big now).
+  Index w = 0;
+  for (Index k = 0; k < n_refreshed_small_; ++k)
+    if (!is_big(list(k))) list(w++) = list(k);
+  n_refreshed_small_ = w;
+  grid_.drift_m = drift_m;
+  return true;
+}
+
+std::int64_t BroadPhase::updateFloeFloePairs() {
+  // 1. The refreshed floes' pairs with the grid's floes: each pair once (two refreshed floes: by the lower
+  //    index; a refreshed and a kept floe: by the refreshed one), count -> scan -> fill, then sorted.
+  const Grid g = grid();
+  const auto refreshed = refreshed_;
+  const auto list = refreshed_small_;
+  const Index m = n_refreshed_small_;
+  constexpr Index kBlock = 256;
+  const Index n_blocks = (m + kBlock - 1) / kBlock;
+  growView(fresh_counts_, n_blocks + 1, "icetank::broad_phase::fresh_counts");
+  const auto counts = fresh_counts_;
+  const auto query = [g, refreshed](std::uint32_t i, const auto& emit) {
+    queryGrid(g, load3(g.lo, i), load3(g.hi, i), [&](std::uint32_t j) {
+      if (j == i || (refreshed(j) && j < i)) return;
+      emit(i < j ? BodyPair{floeHandle(i), floeHandle(j)} : BodyPair{floeHandle(j), floeHandle(i)});
+    });
+  };
+  parallelForBlocks("icetank::broad_phase::fresh_count", m, kBlock, [=](Index b, Index e) {
+    std::int64_t c = 0;
+    for (Index k = b; k < e; ++k) query(list(k), [&](const BodyPair&) { ++c; });
+    counts(b / kBlock) = c;
+  });
+  const std::int64_t n_fresh = exclusiveScanInPlace(counts.data(), n_blocks);
+  growPairs(fresh_, n_fresh, "icetank::broad_phase::fresh");
+  const auto fresh = fresh_;
+  parallelForBlocks("icetank::broad_phase::fresh_fill", m, kBlock, [=](Index b, Index e) {
+    std::int64_t w = counts(b / kBlock);
+    for (Index k = b; k < e; ++k) query(list(k), [&](const BodyPair& p) { fresh(w++) = p; });
+  });
+  parallelSort("icetank::broad_phase::fresh_sort", fresh.data(), fresh.data() + n_fresh,
+               [](const BodyPair& x, const BodyPair& y) { return x < y; });
+
+  // 2. Merged with the last call's pairs of two kept floes (the sets are disjoint: a new pair has a
+  //    refreshed floe, a kept one has none).
+  const auto keep = [refreshed](const BodyPair& p) { return !refreshed(p.a) && !refreshed(p.b); };
+  const std::int64_t total =
+      mergeSortedPairs(main_, n_main_, false, keep, fresh.data(), n_fresh, main_next_, kept_counts_, fresh_begin_);
+  std::swap(main_, main_next_);
+  return total;
 }
 
 std::int64_t BroadPhase::floeFloePairs(const World& world) {
@@ -371,7 +634,7 @@ std::int64_t BroadPhase::floeFloePairs(const World& world) {
   // writes them, sorted by b, after the chunk's earlier pairs. Floes ascend within a chunk and chunks are
   // placed in order, so the result is sorted by (a, b) whatever the chunking or the thread count.
   // The body holds Views and numbers by value (the grid, the AABBs, the big-floe flags, the slots, the counts).
-  const Grid g = grid(world);
+  const Grid g = grid();
   const auto is_big = is_big_;
   const auto counts = chunk_counts_;
   const auto runChunk = [g, is_big, counts, n](const PairSlots& slots, Index c) {
@@ -431,9 +694,9 @@ void BroadPhase::largeBodyPairs(const World& world) {
   // Serial on the host: few big floes and rigid pieces (the rigid bodies are host structs); each queries the
   // grid with the same kernel function as the chunks.
   extra_.clear();
-  const Grid g = grid(world);
-  const auto lo = world.floes.aabb_min_m;
-  const auto hi = world.floes.aabb_max_m;
+  const Grid g = grid();
+  const auto lo = box_lo_;
+  const auto hi = box_hi_;
   // Big floes: against the grid and against each other (few of them: brute force).
   for (std::size_t a = 0; a < big_.size(); ++a) {
     const std::uint32_t i = big_[a];
@@ -483,16 +746,47 @@ void BroadPhase::largeBodyPairs(const World& world) {
 }
 
 PairView BroadPhase::findPairs(const World& world) {
-  n_floes_ = world.floes.size();
-  chooseGrid(world);
-  buildCells(world);
+  // Boxes and pairs of the last call are reusable only for the same floe set (header comment).
+  const Index n = world.floes.size();
+  const bool same_floes = have_boxes_ && n == n_floes_ && world.floes.layoutStamp() == layout_stamp_;
+  n_floes_ = n;
+  layout_stamp_ = world.floes.layoutStamp();
+  have_boxes_ = true;
+  if (same_floes) {
+    n_refreshed_ = refreshBoxes(world, false);
+  } else {
+    // A new floe set: every floe's AABB, the margin from their mean extent, then every box grown by it.
+    margin_m_ = 0;
+    n_refreshed_ = refreshBoxes(world, true);
+    margin_m_ = options_.margin_per_extent * meanBoxExtent_m(n);
+    if (margin_m_ > 0) {
+      const auto lo = box_lo_, hi = box_hi_;
+      const double m = margin_m_;
+      parallelFor("icetank::broad_phase::grow_boxes", n, [=](Index i) {
+        for (int c = 0; c < 3; ++c) {
+          lo(i, c) -= m;
+          hi(i, c) += m;
+        }
+      });
+    }
+  }
+  // Past a quarter of the floes, querying them all is cheaper than keeping and merging.
+  rebuilt_all_ = !same_floes || 4 * n_refreshed_ > n || !updateCellsInPlace();
+  if (rebuilt_all_) {
+    ++full_rebuilds_;
+    chooseGrid(world);
+    buildCells(world);
+    n_main_ = floeFloePairs(world);
+  } else if (n_refreshed_in_grid_ > 0) {
+    // Pairs of floes that were in the grid change (floes that left it this call lose theirs).
+    n_main_ = updateFloeFloePairs();
+  }
   largeBodyPairs(world);
-  const std::int64_t n_main = floeFloePairs(world);
+  const std::int64_t n_main = n_main_;
   if (extra_.empty()) return PairView(main_.data(), static_cast<std::size_t>(n_main));
-  const std::int64_t n = n_main + static_cast<std::int64_t>(extra_.size());
-  growPairs(merged_, n, "icetank::broad_phase::merged");
-  std::merge(main_.data(), main_.data() + n_main, extra_.begin(), extra_.end(), merged_.data());
-  return PairView(merged_.data(), static_cast<std::size_t>(n));
+  const std::int64_t n_all = mergeSortedPairs(main_, n_main, true, [](const BodyPair&) { return true; }, extra_.data(),
+                                             static_cast<std::int64_t>(extra_.size()), merged_, kept_counts_, fresh_begin_);
+  return PairView(merged_.data(), static_cast<std::size_t>(n_all));
 }
 
 void BroadPhase::findPairs(const World& world, std::vector<BodyPair>& pairs) {
@@ -508,7 +802,12 @@ double BroadPhase::bytesPerFloe() const {
       grid_.cell_keys.extent(0) * sizeof(std::uint64_t) + grid_.cell_key_begin.extent(0) * sizeof(std::int64_t) +
       chunk_counts_.extent(0) * sizeof(std::int64_t) +
       chunk_slots_.extent(0) * chunk_slots_.extent(1) * sizeof(BodyPair) +
-      (main_.extent(0) + merged_.extent(0) + extra_.capacity()) * sizeof(BodyPair));
+      (main_.extent(0) + merged_.extent(0) + extra_.capacity()) * sizeof(BodyPair) +
+      (box_lo_.extent(0) + box_hi_.extent(0) + ref_position_m_.extent(0)) * 3 * sizeof(double) +
+      ref_orientation_.extent(0) * 4 * sizeof(double) + refreshed_.extent(0) * sizeof(std::uint8_t) +
+      (refreshed_small_.extent(0) + entry_of_.extent(0)) * sizeof(std::uint32_t) +
+      (fresh_.extent(0) + main_next_.extent(0)) * sizeof(BodyPair) +
+      (fresh_counts_.extent(0) + kept_counts_.extent(0) + fresh_begin_.extent(0)) * sizeof(std::int64_t));
   return bytes / static_cast<double>(n_floes_);
 }
 

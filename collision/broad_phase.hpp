@@ -16,8 +16,21 @@
 // again after the rows grow; kernels/buffer.hpp); the cell table is Views. Buffers are members and keep their
 // capacity, so once the field settles no step reallocates.
 //
-// The AABBs are read, not computed: call FloeBuffers::updateAabbs() after integration. Rigid AABBs are
-// computed here per collision piece (a vessel's overall box would catch many floes no piece touches).
+// Enlarged boxes (Options::margin_per_extent > 0; docs/collision.md "Enlarged boxes"; the fat AABBs of Box2D's
+// dynamic tree): the grid and the floe-floe pairs use, per floe, its AABB grown by the margin, and the pose
+// the floe had when that box was made. A floe is refreshed (a new box, a new query) only when its vertices
+// may have left its box: when |p - p0| + 2 |q - q0| r may exceed the margin (r its bounding radius; |q - q0|
+// bounds the rotation: |R v - R0 v| = 2 sin(theta/2) |v| <= 4 sin(theta/4) |v| = 2 |q - q0| |v|). Pairs of
+// two floes that were not refreshed are kept from the last call; the refreshed floes query the grid. The
+// result is the set of pairs whose enlarged boxes overlap (a superset of the AABB pairs: the narrow phase
+// finds no contact in the extra ones), the same whatever the refresh history, so the results do not depend
+// on the margin (tests/scenarios/test_broad_phase_margin.cpp). The grid is rebuilt when many floes were
+// refreshed, when the floe set changed (FloeBuffers::layoutStamp()) or when too many floes drifted out of
+// their cells; in between, a refreshed floe is updated in place in its cell, or, if its centre left its cell
+// by more than the grid's drift allowance or its box outgrew the grid's reach, handled as a big floe.
+// Margin 0 (the default of Options) refreshes every floe every call: the plain AABB broad phase.
+// Rigid AABBs are computed here per collision piece (a vessel's overall box would catch many floes no piece
+// touches), every call.
 #include "kernels/types/scenario.hpp"
 #include "kernels/buffer.hpp"
 #include "kernels/world/world.hpp"
@@ -68,6 +81,9 @@ class BroadPhase {
     // Pairs per chunk slot before the first call has measured any (-1: 4 per floe of a chunk; slack is added
     // either way). Tests set it small to exercise the overflow re-run; results never depend on it.
     std::int64_t first_slot_pairs = -1;
+    // Growth of the floes' boxes (header comment), as a fraction of the floes' mean AABB extent when the
+    // floe set was last changed (so the same at model and at full scale); 0: every floe refreshed every call.
+    double margin_per_extent = 0;
   };
 
   BroadPhase() = default;
@@ -88,6 +104,18 @@ class BroadPhase {
   std::int64_t overflowReruns() const { return overflow_reruns_; }
   // Bytes held by the broad phase's buffers per floe of the last call (for the performance figures).
   double bytesPerFloe() const;
+  // Of the last call: floes whose box was refreshed, and whether the grid and all pairs were rebuilt.
+  std::int64_t refreshedFloes() const { return n_refreshed_; }
+  bool rebuiltAll() const { return rebuilt_all_; }
+  // Calls so far that rebuilt the grid and every pair (the first call, a changed floe set, many refreshes).
+  std::int64_t fullRebuilds() const { return full_rebuilds_; }
+  // The margin the boxes are grown by [m], fixed from a change of the floe set to the next.
+  double margin_m() const { return margin_m_; }
+  // The enlarged box of floe i of the last call [m] (tests: the pairs are the overlaps of these).
+  void enlargedBox(std::int64_t i, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
+    lo = load3(box_lo_, i);
+    hi = load3(box_hi_, i);
+  }
 
  public:
   // A small floe in the cell table, with its xy AABB rounded outwards to float: the query scans these
@@ -104,30 +132,54 @@ class BroadPhase {
     Buffer<std::uint32_t> cell_begin;   // dense table: ncells + 1 offsets into entries
     Buffer<std::uint64_t> cell_keys;    // sorted table: [0, n_keys) unique cells ...
     Buffer<std::int64_t> cell_key_begin;   // ... and their offsets (+1 sentinel)
-    Vec3Buffer lo, hi;                  // the floes' AABBs [m]
+    Vec3Buffer lo, hi;                  // the floes' enlarged boxes [m]
     std::int64_t n_entries = 0, n_keys = 0, nx = 1, ny = 1;
     double origin_x = 0, origin_y = 0, cell_m = 1, max_small_m = 1;   // [m]
+    // How far an entry's box centre may lie outside its cell [m]: 0 when the grid was just built, the drift
+    // allowance in the calls that update it in place (a query widens its reach by it).
+    double drift_m = 0;
     bool dense = true;
   };
 
  private:
   template <class BoxView>
   static CellEntry makeEntry(std::uint64_t cell, std::int64_t i, const BoxView& lo, const BoxView& hi);
+  std::int64_t refreshBoxes(const World& world, bool all);   // returns the refreshed count
+  double meanBoxExtent_m(std::int64_t n) const;
   void chooseGrid(const World& world);
   void buildCells(const World& world);
-  Grid grid(const World& world) const;
+  bool updateCellsInPlace();   // false: too many floes left their cells (rebuild the grid)
+  Grid grid() const;
   std::int64_t floeFloePairs(const World& world);  // into main_; returns the count
+  std::int64_t updateFloeFloePairs();              // main_ from the last call's and the refreshed floes' pairs
   void largeBodyPairs(const World& world);
 
   Options options_;
   std::int64_t n_floes_ = 0;
-  // The cell table and its geometry, rebuilt every call (Views grown geometrically); grid() hands a kernel a
-  // copy by value with the floes' AABBs added.
+  // Enlarged boxes (header comment): per floe, its box and the pose it was made at; valid while the floe
+  // set is the one of layout_stamp_ (have_boxes_).
+  Vec3Buffer box_lo_, box_hi_;                // [m]
+  Vec3Buffer ref_position_m_;
+  QuatBuffer ref_orientation_;
+  Buffer<std::uint8_t> refreshed_;            // per floe: refreshed this call
+  Buffer<std::uint32_t> refreshed_small_;     // refreshed floes in the grid, ascending [0, n_refreshed_small_)
+  Buffer<std::uint32_t> entry_of_;            // per floe in the grid: its index in grid_.entries
+  std::int64_t n_refreshed_ = 0, n_refreshed_small_ = 0, n_refreshed_in_grid_ = 0, n_main_ = 0, full_rebuilds_ = 0;
+  std::uint64_t layout_stamp_ = 0;
+  double margin_m_ = 0;
+  bool have_boxes_ = false, rebuilt_all_ = false;
+  // The incremental pair update's buffers: the refreshed floes' new pairs (count, scan, fill), the kept
+  // pairs' counts per chunk of the last call's pairs, and the output the merge writes (swapped with main_).
+  Buffer<BodyPair> fresh_, main_next_;
+  Buffer<std::int64_t> fresh_counts_, kept_counts_, fresh_begin_;
+  // The cell table and its geometry, rebuilt when the pairs are (Views grown geometrically); grid() hands a
+  // kernel a copy by value with the floes' boxes added.
   Grid grid_;
-  // Per-floe scratch Views, grown geometrically and rebuilt every call.
+  // Per-floe Views, grown geometrically and rebuilt with the grid; floes that leave their cells in between
+  // become big (is_big_ and big_).
   Buffer<std::uint8_t> is_big_;               // per floe
   std::vector<std::uint32_t> big_;            // indices of big floes, ascending (host: few)
-  Buffer<std::uint64_t> floe_cell_;           // per floe: cell key of its AABB centre
+  Buffer<std::uint64_t> floe_cell_;           // per floe: cell key of its box centre when the grid was built
   // Per chunk of floes, a fixed-size slot for its floe-floe pairs (row c), sorted; sized between launches.
   using PairSlots = Kokkos::View<BodyPair**, Kokkos::LayoutRight>;
   PairSlots chunk_slots_;

@@ -124,6 +124,8 @@ void readSimulationSection(XmlElement& e, SimulationSettings& s) {
   e.number("broad_phase_big_floe_factor", s.broad_phase_big_floe_factor, closed(2, 1000));
   using C = SimulationSettings::CellTable;
   e.word("broad_phase_cell_table", s.broad_phase_cell_table, {{"auto", C::Auto}, {"sorted", C::Sorted}});
+  // Past a tenth of the floe size the enlarged boxes reach their neighbours' neighbours: only more pairs.
+  e.number("broad_phase_margin_per_extent", s.broad_phase_margin_per_extent, closed(0, 0.1));
   e.finish();
 }
 

@@ -23,7 +23,7 @@ struct BodyFrameSetup {
   double com_height_m;             // world z of the body origin
 };
 
-ICETANK_KERNEL BodyFrameSetup setUp(const FluidBodyState& s, const Environment& env) {
+ICETANK_KERNEL ICETANK_FORCE_INLINE BodyFrameSetup setUp(const FluidBodyState& s, const Environment& env) {
   BodyFrameSetup b;
   b.R = s.orientation.toRotationMatrix();
   b.up_body = b.R.row(2).transpose();
@@ -36,7 +36,7 @@ ICETANK_KERNEL BodyFrameSetup setUp(const FluidBodyState& s, const Environment& 
 }
 
 // Forces from the face sums (the formulas in the header comment). Sums are in the body frame.
-ICETANK_KERNEL FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, const FluidBodyState& s,
+ICETANK_KERNEL ICETANK_FORCE_INLINE FluidLoad assemble(const detail::SubmergedSums& sums, const BodyFrameSetup& b, const FluidBodyState& s,
                    const Environment& env) {
   FluidLoad out;
   out.center_of_buoyancy_m = s.position_m;

@@ -50,6 +50,10 @@ struct SimulationSettings {
   int broad_phase_cells_per_extent = 2;
   double broad_phase_big_floe_factor = 4.0;
   enum class CellTable { Auto, Sorted } broad_phase_cell_table = CellTable::Auto;
+  // Growth of the floes' broad-phase boxes, a fraction of their mean AABB extent: a floe is re-queried only
+  // once it may have moved that far (collision/broad_phase.hpp). The pairs it adds have no contact, so the
+  // results do not depend on it.
+  double broad_phase_margin_per_extent = 0.002;
 };
 
 // ---- <scene><vessel> ----

@@ -5,6 +5,7 @@
 #include "kernels/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -12,6 +13,13 @@
 namespace icetank {
 
 namespace {
+
+// Process-wide source of layout stamps: every change of any FloeBuffers' floe set takes the next one, so no
+// two layouts share a stamp (a cache built for another world, or for this one before a fracture, is stale).
+std::uint64_t newLayoutStamp() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 // Stable in-place compaction of one per-floe column: keep[i] says whether row i survives. Rows only move
 // towards lower indices, so a forward pass is safe.
@@ -234,6 +242,7 @@ std::int64_t FloeBuffers::applyBatch(const FloeBatch& batch, double time_s) {
   vertex_offset(count_) = vw;
   piece_offset(count_) = pw;
   piece_vertex_offset(pw) = pvw;
+  layout_stamp_ = newLayoutStamp();
   updateAabbs();
   return count_;
 }
@@ -260,21 +269,10 @@ void FloeBuffers::updateAabbs() {
   const auto lo = aabb_min_m;
   const auto hi = aabb_max_m;
   parallelFor("icetank::floes::aabb", count_, [=](Index i) {
-    const Eigen::Quaterniond q = loadQuat(ori, i);
-    const Eigen::Matrix3d R = q.toRotationMatrix();
-    const Eigen::Vector3d c = load3(pos, i);
-    // The prism's corners are v +- half_z for every outline vertex v: bound the outline in the mid plane,
-    // then widen by |half_z| per axis (min(v - z, v + z) = v - |z|).
-    const Eigen::Vector3d half_z = (R.col(2) * (0.5 * thick(i))).cwiseAbs();
-    const Eigen::Vector3d ex = R.col(0), ey = R.col(1);
-    Eigen::Vector3d mn = Eigen::Vector3d::Constant(1e300), mx = Eigen::Vector3d::Constant(-1e300);
-    for (std::uint32_t k = voff(i); k < voff(i + 1); ++k) {
-      const Eigen::Vector3d v = ex * verts(k, 0) + ey * verts(k, 1);
-      mn = mn.cwiseMin(v);
-      mx = mx.cwiseMax(v);
-    }
-    store3(lo, i, c + mn - half_z);
-    store3(hi, i, c + mx + half_z);
+    Eigen::Vector3d mn, mx;
+    floeAabb(loadQuat(ori, i), load3(pos, i), thick(i), verts, voff(i), voff(i + 1), mn, mx);
+    store3(lo, i, mn);
+    store3(hi, i, mx);
   });
 }
 
@@ -332,6 +330,7 @@ void FloeBuffers::loadState(StateReader& in) {
   getRows(in, piece_vertices_m, pvo_host(pieces));
   count_ = n;
   next_id_ = next;
+  layout_stamp_ = newLayoutStamp();
 }
 
 }  // namespace icetank

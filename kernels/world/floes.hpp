@@ -66,6 +66,8 @@ struct FloeBuffers {
   Vec3Buffer angular_velocity_radps{"floe.angular_velocity_radps", 0};  // world frame
   Buffer<double> inv_mass_perkg{"floe.inv_mass_perkg", 0};
   Vec3Buffer inv_inertia_body_perkgm2{"floe.inv_inertia_body_perkgm2", 0};  // principal, body frame
+  // AABB as of the last updateAabbs() (applyBatch calls it): set-up and tools read it; the time step does
+  // not refresh it, the broad phase keeps its own enlarged boxes (collision/broad_phase.hpp).
   Vec3Buffer aabb_min_m{"floe.aabb_min_m", 0};
   Vec3Buffer aabb_max_m{"floe.aabb_max_m", 0};
   Vec3Buffer force_N{"floe.force_N", 0};                  // external load accumulated this step, world frame
@@ -114,8 +116,14 @@ struct FloeBuffers {
   }
   std::vector<Eigen::Vector2d> outlineWorld(std::int64_t i) const;   // xy of the top-view outline, CCW
 
-  // Recomputes the AABBs of all floes from pose and shape (a parallel kernel).
+  // Recomputes the AABBs of all floes from pose and shape (a parallel kernel). Set-up calls it; the time step
+  // does not: the broad phase keeps its own enlarged boxes (collision/broad_phase.hpp).
   void updateAabbs();
+
+  // Changes whenever the set of floes or their shapes change (applyBatch, append, loadState), and differs
+  // between any two FloeBuffers of the process: a cache keyed by floe index (the broad phase's boxes and
+  // pairs) is valid only while the stamp it was built for holds. Poses are not covered: they change every step.
+  std::uint64_t layoutStamp() const { return layout_stamp_; }
 
   // Bytes of all buffers per floe currently held (for the performance figures).
   double bytesPerFloe() const;
@@ -130,6 +138,27 @@ struct FloeBuffers {
   void reserveFloes(std::int64_t n);
   std::int64_t count_ = 0;
   FloeId next_id_ = 0;
+  std::uint64_t layout_stamp_ = 0;   // newLayoutStamp() at every change of the floe set
 };
+
+// The AABB of a floe (the prism of its outline, body frame vertices [begin, end) of `verts`, thickness h)
+// at pose (q, c): the corners are v +- half_z for every outline vertex v, so the outline is bounded in the
+// mid plane and widened by |half_z| per axis (min(v - z, v + z) = v - |z|).
+template <class Vertices>
+ICETANK_KERNEL inline void floeAabb(const Eigen::Quaterniond& q, const Eigen::Vector3d& c, double thickness_m,
+                                    const Vertices& verts, std::uint32_t begin, std::uint32_t end,
+                                    Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  const Eigen::Vector3d half_z = (R.col(2) * (0.5 * thickness_m)).cwiseAbs();
+  const Eigen::Vector3d ex = R.col(0), ey = R.col(1);
+  Eigen::Vector3d mn = Eigen::Vector3d::Constant(1e300), mx = Eigen::Vector3d::Constant(-1e300);
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const Eigen::Vector3d v = ex * verts(k, 0) + ey * verts(k, 1);
+    mn = mn.cwiseMin(v);
+    mx = mx.cwiseMax(v);
+  }
+  lo = c + mn - half_z;
+  hi = c + mx + half_z;
+}
 
 }  // namespace icetank

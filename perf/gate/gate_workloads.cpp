@@ -74,17 +74,31 @@ World contactScene(std::int64_t floes) {
   return w;
 }
 
+// Both paths of the broad phase: the step driver's (the scenario default margin: boxes and pairs kept,
+// a tenth of the floes moved per call and re-queried) and a full rebuild (margin 0: every floe's AABB and
+// query, as every call was before the margin).
 void broadPhase() {
-  const World w = contactScene(400);
-  BroadPhase bp;
-  bp.findPairs(w);  // buffers reach their size outside the measured region
+  World w = contactScene(400);
+  BroadPhase kept(BroadPhase::optionsFrom(SimulationSettings{})), rebuilt;
+  kept.findPairs(w);  // buffers reach their size outside the measured region
+  rebuilt.findPairs(w);
+  const auto move = [&w](int call) {
+    for (std::int64_t i = call; i < w.floes.size(); i += 10) w.floes.position_m(i, 0) += 0.2;
+  };
+  move(0);
+  kept.findPairs(w);
   Measured m("broad_phase");
-  for (int s = 0; s < 3; ++s) bp.findPairs(w);  // as the step driver calls it (a View, no copy)
+  for (int s = 1; s <= 3; ++s) {   // as the step driver calls it (a View, no copy)
+    move(s);
+    kept.findPairs(w);
+  }
+  rebuilt.findPairs(w);
 }
 
 void narrowPhase() {
   World w = contactScene(400);
-  // Jostled as in perf/narrow_phase_bench: neighbours overlap, so most pairs make contacts.
+  // Jostled as in perf/narrow_phase_bench: neighbours overlap, so most pairs make contacts (the broad phase
+  // bounds the floes where they are now: before the margin it read the AABBs of set-up, from before the jostle).
   for (std::int64_t i = 0; i < w.floes.size(); ++i) {
     CounterRng rng(3, RandomStream::IceField, 9, static_cast<std::uint64_t>(i));
     w.floes.position_m(i, 0) += rng.uniform(-0.4, 0.4);

@@ -206,8 +206,7 @@ void Simulation::step() {
   auto t1 = Clock::now();
 
   // 2. Collision detection (Sec. 5.1).
-  w.floes.updateAabbs();
-  for (RigidBody& b : w.bodies) b.updateAabb();
+  for (RigidBody& b : w.bodies) b.updateAabb();   // the floes' boxes are the broad phase's own
   s.pairs = s.broad.findPairs(w);
   stage[kStageBroadPhase] = seconds(t1, Clock::now());
   validateAfter(w, kStageBroadPhase);

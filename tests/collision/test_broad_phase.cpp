@@ -1,7 +1,9 @@
 // Broad phase: the pair list equals a brute-force all-pairs AABB oracle on random fields (several sizes,
 // floes of very different sizes, tilted floes, walls, a vessel, level ice, a dynamic body), is sorted and
 // unique, and is the same at 1 and 2 threads and between calls that reuse the buffers, also when the
-// chunks' fixed-size pair slots overflow and the chunks run again.
+// chunks' fixed-size pair slots overflow and the chunks run again. With a margin (enlarged boxes kept
+// between calls), over a history of moves the pairs equal the oracle on the broad phase's own boxes, which
+// contain the floes' AABBs.
 #include <catch2/catch.hpp>
 
 #include "collision/broad_phase.hpp"
@@ -54,11 +56,10 @@ std::vector<Box> pieceBoxes(const World& w, std::size_t r) {
   return out;
 }
 
-std::vector<BodyPair> bruteForce(const World& w) {
+// All overlapping pairs, with `fb` as the floes' boxes (the rigid pieces' boxes from their geometry).
+std::vector<BodyPair> bruteForce(const World& w, const std::vector<Box>& fb) {
   std::vector<BodyPair> out;
   const std::int64_t n = w.floes.size();
-  std::vector<Box> fb(static_cast<std::size_t>(n));
-  for (std::int64_t i = 0; i < n; ++i) fb[static_cast<std::size_t>(i)] = {load3(w.floes.aabb_min_m, i), load3(w.floes.aabb_max_m, i)};
   for (std::int64_t i = 0; i < n; ++i)
     for (std::int64_t j = i + 1; j < n; ++j)
       if (overlap(fb[static_cast<std::size_t>(i)], fb[static_cast<std::size_t>(j)])) out.push_back({floeHandle(i), floeHandle(j)});
@@ -84,6 +85,15 @@ std::vector<BodyPair> bruteForce(const World& w) {
   std::sort(out.begin(), out.end());
   return out;
 }
+
+std::vector<Box> floeAabbs(const World& w) {
+  std::vector<Box> fb(static_cast<std::size_t>(w.floes.size()));
+  for (std::int64_t i = 0; i < w.floes.size(); ++i) fb[static_cast<std::size_t>(i)] = {load3(w.floes.aabb_min_m, i), load3(w.floes.aabb_max_m, i)};
+  return fb;
+}
+
+// The oracle on the floes' AABBs.
+std::vector<BodyPair> bruteForce(const World& w) { return bruteForce(w, floeAabbs(w)); }
 
 Polygon2 randomPolygon(CounterRng& rng, const Eigen::Vector2d& c, double r) {
   std::vector<double> t(static_cast<std::size_t>(rng.integer(3, 9)));
@@ -269,4 +279,115 @@ TEST_CASE("chunks whose pairs overflow their slots run again and give the same p
   plain.findPairs(dense, b);
   rt->setThreads(threads);
   CHECK(b == oracle);
+}
+
+namespace {
+// Moves the floes of `w` for call `call` of a history: most drift by millimetres (their boxes are kept for
+// several calls), some jump by decimetres and turn, a few are tilted, and every fifth call one floe is sent
+// several cells away (it leaves its cell: handled as a big floe until the grid is rebuilt).
+void moveFloes(World& w, int call) {
+  const std::int64_t n = w.floes.size();
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t kind = (i * 7 + call) % 20;
+    if (kind < 12) {
+      w.floes.position_m(i, 0) += 0.004;
+      w.floes.position_m(i, 1) -= 0.002 * static_cast<double>(i % 3);
+    } else if (kind < 14) {
+      w.floes.position_m(i, 0) -= 0.3;
+      w.floes.position_m(i, 1) += 0.2;
+      storeQuat(w.floes.orientation, i, Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ())) * loadQuat(w.floes.orientation, i));
+    } else if (kind == 14) {
+      storeQuat(w.floes.orientation, i, Eigen::Quaterniond(Eigen::AngleAxisd(0.004, Eigen::Vector3d::UnitX())) * loadQuat(w.floes.orientation, i));
+    }   // else: at rest
+  }
+  if (call % 5 == 4) w.floes.position_m((call * 131) % n, 1) += 25.0;
+  w.floes.updateAabbs();   // for the AABB oracle only: the broad phase computes its own boxes
+}
+}  // namespace
+
+TEST_CASE("with a margin, the pairs over a history of moves are the overlaps of the enlarged boxes", "[collision][broad_phase]") {
+  Runtime* rt = Runtime::instance();
+  REQUIRE(rt != nullptr);
+  const int threads = rt->threads();
+  constexpr int kCalls = 30;
+  std::vector<std::vector<BodyPair>> by_thread[2];
+  for (int t : {1, 2}) {
+    rt->setThreads(t);
+    World w = randomWorld(41, 3000, 330, true);
+    BroadPhase::Options o;
+    o.margin_per_extent = 0.012;   // 5 cm on these floes (mean extent about 4 m)
+    BroadPhase bp(o);
+    std::int64_t incremental = 0, partly_refreshed = 0, with_strays = 0, big_at_rebuild = 0;
+    for (int call = 0; call < kCalls; ++call) {
+      if (call > 0) moveFloes(w, call);
+      std::vector<BodyPair> pairs;
+      bp.findPairs(w, pairs);
+      INFO("threads " << t << ", call " << call);
+      requireSortedUnique(pairs);
+      // The broad phase's boxes contain the AABBs (by the margin at most), and its pairs are exactly theirs.
+      std::vector<Box> boxes(static_cast<std::size_t>(w.floes.size()));
+      for (std::int64_t i = 0; i < w.floes.size(); ++i) {
+        Box& b = boxes[static_cast<std::size_t>(i)];
+        bp.enlargedBox(i, b.lo, b.hi);
+        REQUIRE((b.lo.array() <= load3(w.floes.aabb_min_m, i).array()).all());
+        REQUIRE((b.hi.array() >= load3(w.floes.aabb_max_m, i).array()).all());
+        REQUIRE((load3(w.floes.aabb_min_m, i) - b.lo).maxCoeff() <= 2.0 * bp.margin_m() + 1e-9);
+      }
+      REQUIRE(pairs == bruteForce(w, boxes));
+      const auto aabb_pairs = bruteForce(w);
+      REQUIRE(std::includes(pairs.begin(), pairs.end(), aabb_pairs.begin(), aabb_pairs.end()));
+      REQUIRE(bp.margin_m() > 0.04);
+      REQUIRE(bp.margin_m() < 0.06);
+      if (!bp.rebuiltAll()) ++incremental;
+      if (bp.refreshedFloes() > 0 && bp.refreshedFloes() < w.floes.size()) ++partly_refreshed;
+      if (bp.rebuiltAll()) big_at_rebuild = bp.bigFloeCount();
+      if (!bp.rebuiltAll() && bp.bigFloeCount() > big_at_rebuild) ++with_strays;
+      by_thread[t - 1].push_back(pairs);
+    }
+    // The history exercised the paths: most calls kept boxes and pairs, some moved floes out of their cells.
+    CHECK(incremental >= kCalls / 2);
+    CHECK(partly_refreshed >= kCalls / 2);
+    CHECK(with_strays > 0);
+    CHECK(bp.fullRebuilds() < kCalls / 2);
+  }
+  rt->setThreads(threads);
+  CHECK(by_thread[0] == by_thread[1]);
+}
+
+TEST_CASE("with a margin, a changed floe set rebuilds the boxes and pairs", "[collision][broad_phase]") {
+  World w = randomWorld(43, 800, 170, false);
+  BroadPhase::Options o;
+  o.margin_per_extent = 0.012;
+  BroadPhase bp(o);
+  std::vector<BodyPair> pairs;
+  bp.findPairs(w, pairs);
+  bp.findPairs(w, pairs);
+  CHECK_FALSE(bp.rebuiltAll());
+  CHECK(bp.refreshedFloes() == 0);
+  // Remove floe 0 and append a copy of floe 2 on top of it (floe 2 becomes floe 1): same count, new layout.
+  FloeBatch batch;
+  batch.remove_indices = {0};
+  FloeSpec s;
+  s.outline_world_m = w.floes.outlineWorld(2);
+  s.thickness_m = 1.0;
+  batch.append = {s};
+  w.floes.applyBatch(batch, 0.0);
+  REQUIRE(w.floes.size() == 800);
+  bp.findPairs(w, pairs);
+  CHECK(bp.rebuiltAll());
+  std::vector<Box> boxes(800);
+  for (std::int64_t i = 0; i < 800; ++i) bp.enlargedBox(i, boxes[static_cast<std::size_t>(i)].lo, boxes[static_cast<std::size_t>(i)].hi);
+  CHECK(pairs == bruteForce(w, boxes));
+  CHECK(std::find(pairs.begin(), pairs.end(), BodyPair{floeHandle(1), floeHandle(799)}) != pairs.end());
+  // Another world with the same floe count is another layout too.
+  World other = randomWorld(44, 800, 170, false);
+  bp.findPairs(other, pairs);
+  CHECK(bp.rebuiltAll());
+  CHECK(bp.refreshedFloes() == 800);
+  for (std::int64_t i = 0; i < 800; ++i) {
+    Box& b = boxes[static_cast<std::size_t>(i)];
+    bp.enlargedBox(i, b.lo, b.hi);
+    CHECK((b.lo - (load3(other.floes.aabb_min_m, i).array() - bp.margin_m()).matrix()).norm() < 1e-12);
+  }
+  CHECK(pairs == bruteForce(other, boxes));
 }

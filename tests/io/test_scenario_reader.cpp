@@ -68,6 +68,7 @@ TEST_CASE("every element of the full example lands in its Scenario field", "[io]
   CHECK(sim.vessel_constraints == SimulationSettings::VesselConstraints::MassSplitting);
   CHECK(sim.split_impulse_beta0 == 0.6);
   CHECK(sim.broad_phase_cells_per_extent == 3);
+  CHECK(sim.broad_phase_margin_per_extent == 0.004);
   CHECK(sim.broad_phase_big_floe_factor == 5);
   CHECK(sim.broad_phase_cell_table == SimulationSettings::CellTable::Sorted);
   const auto& v = s.scene.vessel;
@@ -262,6 +263,10 @@ TEST_CASE("broad-phase options out of their range are refused with the element a
                  Contains("[1, 64]"));
   CHECK_THAT(scenarioError(sim("<broad_phase_cells_per_extent>2.5</broad_phase_cells_per_extent>")),
              Contains("/scenario/simulation/broad_phase_cells_per_extent") && Contains("not an integer"));
+  CHECK_THAT(scenarioError(sim("<broad_phase_margin_per_extent>0.5</broad_phase_margin_per_extent>")),
+             Contains("case.xml: /scenario/simulation/broad_phase_margin_per_extent") && Contains("out of range"));
+  CHECK_THAT(scenarioError(sim("<broad_phase_margin_per_extent>-0.001</broad_phase_margin_per_extent>")),
+             Contains("/scenario/simulation/broad_phase_margin_per_extent") && Contains("out of range"));
   CHECK_THAT(scenarioError(sim("<broad_phase_big_floe_factor>1.5</broad_phase_big_floe_factor>")),
              Contains("/scenario/simulation/broad_phase_big_floe_factor") && Contains("[2, 1000]"));
   CHECK_THAT(scenarioError(sim("<broad_phase_cell_table>dense</broad_phase_cell_table>")),

@@ -20,6 +20,7 @@
     <broad_phase_cells_per_extent>3</broad_phase_cells_per_extent>
     <broad_phase_big_floe_factor>5</broad_phase_big_floe_factor>
     <broad_phase_cell_table>sorted</broad_phase_cell_table>
+    <broad_phase_margin_per_extent>0.004</broad_phase_margin_per_extent>
   </simulation>
   <scene>
     <vessel>
