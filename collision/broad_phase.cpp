@@ -1,5 +1,6 @@
 #include "collision/broad_phase.hpp"
 
+#include "collision/detail/sat.hpp"
 #include "kernels/parallel.hpp"
 
 #include <algorithm>
@@ -10,6 +11,13 @@
 namespace icetank {
 
 namespace {
+
+// Every box reaches this far beyond the AABB on top of the margin: twice the narrow phase's contact-breaking
+// distance (Metrikin Sec. 5.1: pieces less than kContactBreaking_m apart are in contact), so that every pair
+// the narrow phase can make a contact of is passed on, with room for the rounding of the box corners. Without
+// it, a pair whose AABBs are 0 < gap <= 1e-10 m apart (a piece just broken off level ice, at its crack) was
+// dropped here while the narrow phase would have kept it.
+constexpr double kBoxReach_m = 2.0 * collision_detail::kContactBreaking_m;
 
 // Floes per chunk of the pair search: each chunk writes its pairs into its own slot (one pass of queries,
 // no count pass), and the slots are compacted in chunk order.
@@ -74,10 +82,27 @@ void growView(V& v, std::int64_t n, const char* label) {
   v = V(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), static_cast<std::size_t>(n + n / 16 + 16));
 }
 
+// Index of the first of the sorted pairs p[0, n) not below `key` (std::lower_bound, written out as the grid's
+// bisection is).
+ICETANK_KERNEL inline std::int64_t firstNotBelow(const BodyPair* p, std::int64_t n, const BodyPair& key) {
+  std::int64_t b = 0, len = n;
+  while (len > 0) {
+    const std::int64_t half = len / 2;
+    if (p[b + half] < key) {
+      b += half + 1;
+      len -= half + 1;
+    } else {
+      len = half;
+    }
+  }
+  return b;
+}
+
 // Merges the sorted pairs old[0, n_old) that `keep` accepts (all of them if keep_all) with the sorted
 // pairs add[0, n_add), no pair in both, into `out` (grown as needed); returns the count. In parallel per
 // chunk of `old`: chunk c takes the added pairs from its first pair's key up to the next chunk's, so that its
-// output offset is its kept count's scan plus that range's start. On the host (`add` is a host pointer).
+// output offset is its kept count's scan plus that range's start. `add` is a host pointer (extra_ is a host
+// vector): a device build would copy it to a View first.
 template <class Keep>
 std::int64_t mergeSortedPairs(const Buffer<BodyPair>& old, std::int64_t n_old, bool keep_all, const Keep& keep,
                               const BodyPair* add, std::int64_t n_add, Buffer<BodyPair>& out,
@@ -96,7 +121,7 @@ std::int64_t mergeSortedPairs(const Buffer<BodyPair>& old, std::int64_t n_old, b
       for (std::int64_t t = b; t < e; ++t) k += keep(old(t)) ? 1 : 0;
     }
     kept(c) = k;
-    begin(c) = c == 0 ? 0 : std::lower_bound(add, add + n_add, old(b)) - add;
+    begin(c) = c == 0 ? 0 : firstNotBelow(add, n_add, old(b));
   });
   begin(n_chunks) = n_add;
   const std::int64_t total = exclusiveScanInPlace(kept.data(), n_chunks) + n_add;
@@ -414,7 +439,8 @@ std::int64_t BroadPhase::refreshBoxes(const World& world, bool all) {
   const auto lo = box_lo_, hi = box_hi_, ref_p = ref_position_m_;
   const auto ref_q = ref_orientation_;
   const auto refreshed = refreshed_;
-  const double margin = margin_m_;
+  // A box is the AABB grown by the margin (the motion it allows) and by the contact-breaking reach.
+  const double margin = margin_m_, growth = margin_m_ + kBoxReach_m;
   // 1. Which floes may have left their boxes: a branch-free pass over the poses (most floes stay).
   const std::int64_t count = parallelReduceOrdered(
       "icetank::broad_phase::refresh_test", n, std::int64_t{0},
@@ -459,13 +485,15 @@ std::int64_t BroadPhase::refreshBoxes(const World& world, bool all) {
     const Eigen::Vector3d p = load3(pos, i);
     Eigen::Vector3d box_lo, box_hi;
     floeAabb(q, p, thick(i), verts, voff(i), voff(i + 1), box_lo, box_hi);
-    store3(lo, i, box_lo.array() - margin);
-    store3(hi, i, box_hi.array() + margin);
+    store3(lo, i, box_lo.array() - growth);
+    store3(hi, i, box_hi.array() + growth);
     store3(ref_p, i, p);
     storeQuat(ref_q, i, q);
   });
   return count;
 }
+
+double BroadPhase::boxGrowth_m() const { return margin_m_ + kBoxReach_m; }
 
 double BroadPhase::meanBoxExtent_m(std::int64_t n) const {
   if (n == 0) return 0;
@@ -735,7 +763,7 @@ void BroadPhase::largeBodyPairs(const World& world) {
         const PieceAabb pa = rigidPieceAabb(world, r, p);
         for (std::size_t q = 0; q < nb && !hit; ++q) {
           const PieceAabb pb = rigidPieceAabb(world, s, q);
-          hit = overlaps(pa.min_m, pa.max_m, pb.min_m, pb.max_m);
+          hit = overlaps((pa.min_m.array() - kBoxReach_m).matrix(), (pa.max_m.array() + kBoxReach_m).matrix(), pb.min_m, pb.max_m);
         }
       }
       if (hit) extra_.push_back({rigidHandle(r), rigidHandle(s)});
@@ -755,7 +783,8 @@ PairView BroadPhase::findPairs(const World& world) {
   if (same_floes) {
     n_refreshed_ = refreshBoxes(world, false);
   } else {
-    // A new floe set: every floe's AABB, the margin from their mean extent, then every box grown by it.
+    // A new floe set: every floe's box without a margin, the margin from their mean extent, then every box
+    // grown by it.
     margin_m_ = 0;
     n_refreshed_ = refreshBoxes(world, true);
     margin_m_ = options_.margin_per_extent * meanBoxExtent_m(n);

@@ -24,7 +24,8 @@
 // two floes that were not refreshed are kept from the last call; the refreshed floes query the grid. The
 // result is the set of pairs whose enlarged boxes overlap (a superset of the AABB pairs: the narrow phase
 // finds no contact in the extra ones), the same whatever the refresh history, so the results do not depend
-// on the margin (tests/scenarios/test_broad_phase_margin.cpp). The grid is rebuilt when many floes were
+// on the margin (tests/scenarios/test_broad_phase_options.cpp). Every box, margin 0 too, also reaches twice
+// the narrow phase's contact-breaking distance beyond the AABB (kBoxReach_m, broad_phase.cpp). The grid is rebuilt when many floes were
 // refreshed, when the floe set changed (FloeBuffers::layoutStamp()) or when too many floes drifted out of
 // their cells; in between, a refreshed floe is updated in place in its cell, or, if its centre left its cell
 // by more than the grid's drift allowance or its box outgrew the grid's reach, handled as a big floe.
@@ -109,8 +110,9 @@ class BroadPhase {
   bool rebuiltAll() const { return rebuilt_all_; }
   // Calls so far that rebuilt the grid and every pair (the first call, a changed floe set, many refreshes).
   std::int64_t fullRebuilds() const { return full_rebuilds_; }
-  // The margin the boxes are grown by [m], fixed from a change of the floe set to the next.
-  double margin_m() const { return margin_m_; }
+  // How far the boxes reach beyond the AABBs [m]: the margin (fixed from a change of the floe set to the
+  // next) plus twice the narrow phase's contact-breaking distance (2e-10 m, broad_phase.cpp).
+  double boxGrowth_m() const;
   // The enlarged box of floe i of the last call [m] (tests: the pairs are the overlaps of these).
   void enlargedBox(std::int64_t i, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
     lo = load3(box_lo_, i);

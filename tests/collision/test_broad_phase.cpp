@@ -78,7 +78,7 @@ std::vector<BodyPair> bruteForce(const World& w, const std::vector<Box>& fb) {
       if (!(A.isDynamic() || B.isDynamic() || vl)) continue;
       bool hit = false;
       for (const Box& a : boxes)
-        for (const Box& b : pieceBoxes(w, s)) hit = hit || overlap(a, b);
+        for (const Box& b : pieceBoxes(w, s)) hit = hit || overlap({(a.lo.array() - 2e-10).matrix(), (a.hi.array() + 2e-10).matrix()}, b);
       if (hit) out.push_back({rigidHandle(r), rigidHandle(s)});
     }
   }
@@ -92,8 +92,16 @@ std::vector<Box> floeAabbs(const World& w) {
   return fb;
 }
 
-// The oracle on the floes' AABBs.
-std::vector<BodyPair> bruteForce(const World& w) { return bruteForce(w, floeAabbs(w)); }
+// The oracle on the floes' AABBs grown by the broad phase's reach without a margin: twice the narrow
+// phase's contact-breaking distance (collision/broad_phase.cpp).
+std::vector<BodyPair> bruteForce(const World& w) {
+  std::vector<Box> fb = floeAabbs(w);
+  for (Box& b : fb) {
+    b.lo.array() -= 2e-10;
+    b.hi.array() += 2e-10;
+  }
+  return bruteForce(w, fb);
+}
 
 Polygon2 randomPolygon(CounterRng& rng, const Eigen::Vector2d& c, double r) {
   std::vector<double> t(static_cast<std::size_t>(rng.integer(3, 9)));
@@ -331,13 +339,13 @@ TEST_CASE("with a margin, the pairs over a history of moves are the overlaps of 
         bp.enlargedBox(i, b.lo, b.hi);
         REQUIRE((b.lo.array() <= load3(w.floes.aabb_min_m, i).array()).all());
         REQUIRE((b.hi.array() >= load3(w.floes.aabb_max_m, i).array()).all());
-        REQUIRE((load3(w.floes.aabb_min_m, i) - b.lo).maxCoeff() <= 2.0 * bp.margin_m() + 1e-9);
+        REQUIRE((load3(w.floes.aabb_min_m, i) - b.lo).maxCoeff() <= 2.0 * bp.boxGrowth_m() + 1e-9);
       }
       REQUIRE(pairs == bruteForce(w, boxes));
       const auto aabb_pairs = bruteForce(w);
       REQUIRE(std::includes(pairs.begin(), pairs.end(), aabb_pairs.begin(), aabb_pairs.end()));
-      REQUIRE(bp.margin_m() > 0.04);
-      REQUIRE(bp.margin_m() < 0.06);
+      REQUIRE(bp.boxGrowth_m() > 0.04);
+      REQUIRE(bp.boxGrowth_m() < 0.06);
       if (!bp.rebuiltAll()) ++incremental;
       if (bp.refreshedFloes() > 0 && bp.refreshedFloes() < w.floes.size()) ++partly_refreshed;
       if (bp.rebuiltAll()) big_at_rebuild = bp.bigFloeCount();
@@ -387,7 +395,7 @@ TEST_CASE("with a margin, a changed floe set rebuilds the boxes and pairs", "[co
   for (std::int64_t i = 0; i < 800; ++i) {
     Box& b = boxes[static_cast<std::size_t>(i)];
     bp.enlargedBox(i, b.lo, b.hi);
-    CHECK((b.lo - (load3(other.floes.aabb_min_m, i).array() - bp.margin_m()).matrix()).norm() < 1e-12);
+    CHECK((b.lo - (load3(other.floes.aabb_min_m, i).array() - bp.boxGrowth_m()).matrix()).norm() < 1e-12);
   }
   CHECK(pairs == bruteForce(other, boxes));
 }

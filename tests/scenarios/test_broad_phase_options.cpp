@@ -61,8 +61,9 @@ TEST_CASE("the scenario's broad-phase options reach the broad phase, whose pairs
       if (!isRigid(p.a) && !isRigid(p.b)) floe_pairs.push_back(p);
     INFO("cells_per_extent " << o.cells_per_extent << ", big_floe_factor " << o.big_floe_factor);
     // The first call: every box is the AABB +- the margin.
-    CHECK((o.margin_per_extent > 0) == (bp.margin_m() > 0));
-    CHECK(floe_pairs == bruteForceFloePairs(w, bp.margin_m()));
+    CHECK(bp.boxGrowth_m() >= 2e-10);   // the contact-breaking reach, with or without a margin
+    CHECK((o.margin_per_extent > 0) == (bp.boxGrowth_m() > 1e-6));
+    CHECK(floe_pairs == bruteForceFloePairs(w, bp.boxGrowth_m()));
     if (o.force_sorted_cells) CHECK_FALSE(bp.usedDenseCells());
   }
 }
