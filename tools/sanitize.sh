@@ -26,7 +26,7 @@ default_suites="test_floe_file test_obj_mesh test_csv test_hdf5 test_render test
   test_strict_numbers test_input_file test_icefield_validation test_floe_list_validation test_check_matches_run
   test_sweep_plan test_hulls test_icefield_geometry test_mass_properties test_kernels
   test_hull_load_split test_riska_resistance test_froude_scaling test_world_validation_step test_piece_table
-  test_power_cells"
+  test_power_cells test_broad_phase"
 suites_spec="${ICETANK_ASAN_SUITES:-$default_suites}"
 if [ "$suites_spec" = all ]; then
   mapfile -t suites < <(grep -ho 'icetank_add_test_suite([a-z_0-9]*' "$root"/tests/*/CMakeLists.txt | sed 's/.*(//')
