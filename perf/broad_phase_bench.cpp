@@ -1,6 +1,10 @@
 // Broad-phase benchmark: makeBenchmarkField(50000, 0.75, 5, 20, 1.0) with the box vessel pushing into it.
 // Prints one machine-readable line per thread count, and the brute-force all-pairs baseline (one run, one
-// thread) with the speed-up ratio and a check that both give the same pairs.
+// thread) with the speed-up ratio and a check that both give the same pairs. Then the enlarged boxes
+// (docs/collision.md) on a drifting field: every floe moves 5 mm per call (0.5 m/s at dt 0.01 s), and two
+// broad phases find its pairs in turn at 2 threads, margin 0 (every floe re-boxed and re-queried every call,
+// the broad phase before the margin) and the scenario default; their time ratio, and a check that the
+// margin's pairs hold every margin-0 pair.
 //   broad_phase_bench [--floes N] [--steps S] [--no-baseline]
 #include "collision/broad_phase.hpp"
 #include "kernels/random.hpp"
@@ -100,6 +104,34 @@ int main(int argc, char** argv) {
                 "ratio_to_grid_1_thread=%.1f same_pairs=%d hash=0x%016llx\n",
                 static_cast<long long>(floes), ms, ms / ms_1, brute == pairs ? 1 : 0,
                 static_cast<unsigned long long>(hashPairs(brute)));
+  }
+  {
+    runtime.setThreads(2);
+    BroadPhase plain, kept(BroadPhase::optionsFrom(SimulationSettings{}));
+    std::vector<BodyPair> plain_pairs, kept_pairs;
+    plain.findPairs(world, plain_pairs);   // warm-up: buffers reach their size
+    kept.findPairs(world, kept_pairs);
+    double plain_s = 0, kept_s = 0;
+    std::int64_t refreshed = 0, rebuilds = 0;
+    bool subset = true;
+    for (int s = 0; s < steps; ++s) {
+      for (std::int64_t i = 0; i < world.floes.size(); ++i) world.floes.position_m(i, 0) += 0.005;
+      double t0 = nowSeconds();
+      plain.findPairs(world, plain_pairs);
+      plain_s += nowSeconds() - t0;
+      t0 = nowSeconds();
+      kept.findPairs(world, kept_pairs);
+      kept_s += nowSeconds() - t0;
+      refreshed += kept.refreshedFloes();
+      rebuilds += kept.rebuiltAll() ? 1 : 0;
+      subset = subset && std::includes(kept_pairs.begin(), kept_pairs.end(), plain_pairs.begin(), plain_pairs.end());
+    }
+    std::printf("stage=broad_phase_drifting floes=%lld threads=2 steps=%d margin_m=%.4f ms_margin_0=%.3f ms_margin=%.3f "
+                "ratio=%.2f pairs_margin_0=%zu pairs_margin=%zu refreshed_share=%.3f full_rebuilds=%lld holds_all_pairs=%d\n",
+                static_cast<long long>(floes), steps, kept.boxGrowth_m(), 1e3 * plain_s / steps, 1e3 * kept_s / steps,
+                plain_s / kept_s, plain_pairs.size(), kept_pairs.size(),
+                static_cast<double>(refreshed) / static_cast<double>(steps * world.floes.size()),
+                static_cast<long long>(rebuilds), subset ? 1 : 0);
   }
   return 0;
 }
