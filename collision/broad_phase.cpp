@@ -398,7 +398,8 @@ void BroadPhase::buildCells(const World& world) {
     }
   }
   grid_.cell_key_begin(grid_.n_keys) = n_small;
-  parallelFor("icetank::broad_phase::entry_of", n_small, [=](Index k) { entry_of[entries[k].floe] = static_cast<std::uint32_t>(k); });
+  parallelFor("icetank::broad_phase::entry_of", n_small,
+              [=](Index k) { entry_of[entries[k].floe] = static_cast<std::uint32_t>(k); });
 }
 
 BroadPhase::Grid BroadPhase::grid() const {
@@ -552,7 +553,8 @@ bool BroadPhase::updateCellsInPlace() {
           const double cx = 0.5 * (lo(i, 0) + hi(i, 0)), cy = 0.5 * (lo(i, 1) + hi(i, 1));
           const auto key = static_cast<std::int64_t>(cell_of(i));
           const double x0 = ox + static_cast<double>(key % nx) * h, y0 = oy + static_cast<double>(key / nx) * h;
-          const bool inside = cx >= x0 - drift_m && cx <= x0 + h + drift_m && cy >= y0 - drift_m && cy <= y0 + h + drift_m;
+          const bool inside =
+              cx >= x0 - drift_m && cx <= x0 + h + drift_m && cy >= y0 - drift_m && cy <= y0 + h + drift_m;
           const bool fits = hi(i, 0) - lo(i, 0) <= max_small && hi(i, 1) - lo(i, 1) <= max_small;
           CellEntry& c = entries(entry_of(i));
           if (inside && fits) {
@@ -763,7 +765,8 @@ void BroadPhase::largeBodyPairs(const World& world) {
         const PieceAabb pa = rigidPieceAabb(world, r, p);
         for (std::size_t q = 0; q < nb && !hit; ++q) {
           const PieceAabb pb = rigidPieceAabb(world, s, q);
-          hit = overlaps((pa.min_m.array() - kBoxReach_m).matrix(), (pa.max_m.array() + kBoxReach_m).matrix(), pb.min_m, pb.max_m);
+          const Eigen::Vector3d lo_a = pa.min_m.array() - kBoxReach_m, hi_a = pa.max_m.array() + kBoxReach_m;
+          hit = overlaps(lo_a, hi_a, pb.min_m, pb.max_m);
         }
       }
       if (hit) extra_.push_back({rigidHandle(r), rigidHandle(s)});
@@ -813,8 +816,10 @@ PairView BroadPhase::findPairs(const World& world) {
   largeBodyPairs(world);
   const std::int64_t n_main = n_main_;
   if (extra_.empty()) return PairView(main_.data(), static_cast<std::size_t>(n_main));
-  const std::int64_t n_all = mergeSortedPairs(main_, n_main, true, [](const BodyPair&) { return true; }, extra_.data(),
-                                             static_cast<std::int64_t>(extra_.size()), merged_, kept_counts_, fresh_begin_);
+  const auto all = [](const BodyPair&) { return true; };
+  const auto n_extra = static_cast<std::int64_t>(extra_.size());
+  const std::int64_t n_all =
+      mergeSortedPairs(main_, n_main, true, all, extra_.data(), n_extra, merged_, kept_counts_, fresh_begin_);
   return PairView(merged_.data(), static_cast<std::size_t>(n_all));
 }
 
