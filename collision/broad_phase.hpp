@@ -25,7 +25,8 @@
 // result is the set of pairs whose enlarged boxes overlap (a superset of the AABB pairs: the narrow phase
 // finds no contact in the extra ones), the same whatever the refresh history, so the results do not depend
 // on the margin (tests/scenarios/test_broad_phase_options.cpp). Every box, margin 0 too, also reaches twice
-// the narrow phase's contact-breaking distance beyond the AABB (kBoxReach_m, broad_phase.cpp). The grid is
+// the narrow phase's contact-breaking distance beyond the AABB, and so does every rigid piece's box
+// (kBoxReach_m, collision/detail/broad_phase_kernels.hpp). The grid is
 // rebuilt when many floes were refreshed, when the floe set changed (FloeBuffers::layoutStamp()) or when too
 // many floes drifted out of their cells; in between, a refreshed floe is updated in place in its cell, or, if
 // its centre left its cell by more than the grid's drift allowance or its box outgrew the grid's reach,

@@ -29,7 +29,7 @@ bool overlap(const Box& a, const Box& b) {
 }
 
 // Piece boxes of a rigid body, computed here from the raw geometry.
-std::vector<Box> pieceBoxes(const World& w, std::size_t r) {
+std::vector<Box> rawPieceBoxes(const World& w, std::size_t r) {
   std::vector<Box> out;
   for (const LevelIce& sheet : w.level_ice) {
     if (sheet.body != r) continue;
@@ -56,6 +56,17 @@ std::vector<Box> pieceBoxes(const World& w, std::size_t r) {
   return out;
 }
 
+// Piece boxes of a rigid body, computed here from the raw geometry, reaching 2e-10 m further as the broad
+// phase's do (twice the narrow phase's contact-breaking distance, collision/detail/broad_phase_kernels.hpp).
+std::vector<Box> pieceBoxes(const World& w, std::size_t r) {
+  std::vector<Box> out = rawPieceBoxes(w, r);
+  for (Box& b : out) {
+    b.lo.array() -= 2e-10;
+    b.hi.array() += 2e-10;
+  }
+  return out;
+}
+
 // All overlapping pairs, with `fb` as the floes' boxes (the rigid pieces' boxes from their geometry).
 std::vector<BodyPair> bruteForce(const World& w, const std::vector<Box>& fb) {
   std::vector<BodyPair> out;
@@ -78,7 +89,7 @@ std::vector<BodyPair> bruteForce(const World& w, const std::vector<Box>& fb) {
       if (!(A.isDynamic() || B.isDynamic() || vl)) continue;
       bool hit = false;
       for (const Box& a : boxes)
-        for (const Box& b : pieceBoxes(w, s)) hit = hit || overlap({(a.lo.array() - 2e-10).matrix(), (a.hi.array() + 2e-10).matrix()}, b);
+        for (const Box& b : pieceBoxes(w, s)) hit = hit || overlap(a, b);
       if (hit) out.push_back({rigidHandle(r), rigidHandle(s)});
     }
   }
